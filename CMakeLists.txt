@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.25)
+project(glint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian ships no CMake config
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(glm REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)      # its CMake config is broken on Debian 12
+find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
+find_package(Threads REQUIRED)
+
+# Warnings as errors on the project's own targets only.
+set(GLINT_WARNINGS -Wall -Wextra -Werror)
+
+include(cmake/embed.cmake)
+
+add_subdirectory(api)
+add_subdirectory(renderer)
+add_subdirectory(server)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,8 @@
+file(GLOB GLINT_PRESETS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/presets/*.json)
+glint_embed(OUT_CPP ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp FUNCTION embedded_preset FILES ${GLINT_PRESETS})
+
+file(GLOB GLINT_API_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(glint_api STATIC ${GLINT_API_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/embedded_presets.cpp)
+target_include_directories(glint_api PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(glint_api PUBLIC nlohmann_json::nlohmann_json glm::glm)
+target_compile_options(glint_api PRIVATE ${GLINT_WARNINGS})

@@ -1,0 +1,17 @@
+// The canonical form of a Scene: every field written out with its default
+// applied, in a fixed order, so that equivalent requests give the same text
+// (and so the same ETag and cache key). parse_scene(canonical_json(s)) == s.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "api/scene.h"
+
+namespace glint {
+
+nlohmann::json canonical_json(const Scene& scene);
+std::string canonical_text(const Scene& scene);  // compact dump of canonical_json
+
+}  // namespace glint

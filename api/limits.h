@@ -1,0 +1,27 @@
+// Limits and defaults that more than one part reads: the validator, `glint
+// info`, /v1/info, the OpenAPI document and the web page's sliders. One place,
+// so the ranges cannot drift.
+#pragma once
+
+#include <cstdint>
+
+namespace glint {
+
+inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS in OpenGL 2.1
+inline constexpr double kMaxShininess = 128;
+inline constexpr double kMaxSpotExponent = 128;
+inline constexpr double kMaxSpotCutoffDeg = 90;  // or exactly 180
+inline constexpr int kMaxTessellation = 1024;    // slices, stacks, sides, rings, loops, subdivisions
+
+// Per-server limits, enforced by the validator before any GL work. The
+// renderer reports GL's own limits (GL_MAX_SAMPLES, GL_MAX_RENDERBUFFER_SIZE)
+// and the server narrows them with its flags.
+struct Limits {
+  int max_width = 4096;
+  int max_height = 4096;
+  std::int64_t max_pixels = 4096LL * 4096LL;
+  int max_samples = 8;
+  std::int64_t max_triangles = 4'000'000;
+};
+
+}  // namespace glint

@@ -1,0 +1,42 @@
+// JSON -> Scene: parsing and validation of the contract (shared/SCENE-V1.md).
+//
+// The user's mistakes are values, not exceptions: parse_scene returns either
+// a fully-defaulted Scene or every problem found, each naming its field by
+// JSON Pointer (RFC 6901).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/limits.h"
+#include "api/scene.h"
+
+namespace glint {
+
+struct Problem {
+  std::string pointer;  // "/lights/2/spotCutoff"; "" for the whole document
+  std::string code;     // stable snake_case: out_of_range, unknown_field, wrong_type, ...
+  std::string message;  // "expected 0..90 or 180, got 120"
+};
+
+struct ParseResult {
+  std::optional<Scene> scene;     // set exactly when problems is empty
+  std::vector<Problem> problems;  // every problem, in document order
+  bool ok() const { return problems.empty(); }
+};
+
+// Validates and defaults a parsed JSON document.
+ParseResult parse_scene(const nlohmann::json& document, const Limits& limits = {});
+
+// Parses text first; malformed JSON is one problem with code "malformed_json"
+// whose message gives the line and column.
+ParseResult parse_scene_text(std::string_view text, const Limits& limits = {});
+
+// "/lights/2/spotCutoff: out_of_range: expected 0..90 or 180, got 120"
+std::string to_string(const Problem& problem);
+
+}  // namespace glint

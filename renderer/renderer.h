@@ -1,0 +1,75 @@
+// The GL renderer: a Scene in, an image out. One Renderer owns one EGL display
+// and context for its whole life (one per process, or per worker process);
+// nothing else touches its GL state. Not thread-safe: use from one thread.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "api/limits.h"
+#include "api/scene.h"
+
+namespace glint {
+
+enum class EglPlatform { automatic, surfaceless, device };
+
+struct RendererOptions {
+  // automatic: the EGL device platform where a GPU driver offers one,
+  // else Mesa's surfaceless platform. Overridden by GLINT_EGL_PLATFORM
+  // (surfaceless|device) in the environment.
+  EglPlatform platform = EglPlatform::automatic;
+};
+
+struct GlInfo {
+  std::string egl_platform;  // "surfaceless" or "device"
+  std::string egl_vendor, egl_version;
+  std::string gl_vendor, gl_renderer, gl_version, glsl_version;
+  int max_samples = 1;           // GL_MAX_SAMPLES
+  int max_renderbuffer_size = 0; // GL_MAX_RENDERBUFFER_SIZE
+  int max_viewport_dims[2] = {0, 0};
+};
+
+// Pixels as read back, top row first, 4 channels (RGBA).
+struct Image {
+  int width = 0, height = 0;
+  ImageFormat format = ImageFormat::png;  // png: 8-bit; png16: 16-bit; exr: float
+  std::vector<std::uint8_t> rgba8;
+  std::vector<std::uint16_t> rgba16;
+  std::vector<float> rgba32f;
+};
+
+// Wall-clock milliseconds of each step, for Server-Timing and benchmarks.
+struct RenderTimings {
+  double render_ms = 0;    // upload of new meshes, clear, draw, glFinish
+  double readback_ms = 0;  // resolve, glReadPixels, flip
+};
+
+struct RenderStats {
+  std::int64_t triangles = 0;
+  RenderTimings timings;
+};
+
+class Renderer {
+ public:
+  explicit Renderer(const RendererOptions& options = {});  // throws glint::Error
+  ~Renderer();
+  Renderer(const Renderer&) = delete;
+  Renderer& operator=(const Renderer&) = delete;
+
+  const GlInfo& info() const;
+  // GL's limits, for the validator: max_samples from GL_MAX_SAMPLES, image
+  // size from GL_MAX_RENDERBUFFER_SIZE (capped by the defaults).
+  Limits gl_limits() const;
+
+  // Renders a validated scene. The format of the returned Image follows
+  // scene.format. Throws glint::Error on an environment failure.
+  Image render(const Scene& scene, RenderStats* stats = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace glint

@@ -1,0 +1,20 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# One test executable per folder; tests/ mirrors the code.
+function(glint_test_folder name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  add_executable(${name} ${sources})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
+  target_compile_options(${name} PRIVATE ${GLINT_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+glint_test_folder(api_tests api glint_api)
+glint_test_folder(renderer_tests renderer glint_renderer OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO)
+glint_test_folder(server_tests server glint_server PkgConfig::HTTPLIB)
