@@ -1,0 +1,94 @@
+#include "api/lighting.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace glint {
+namespace {
+
+glm::dvec3 safe_normalize(const glm::dvec3& v) {
+  const double len = glm::length(v);
+  return len > 0 ? v / len : glm::dvec3(0);
+}
+
+// x^e with x^0 = 1 (GL's (n.h)^0 = 1 even where n.h = 0).
+double power(double x, double e) { return e == 0 ? 1.0 : std::pow(x, e); }
+
+glm::dvec3 clamp01(const glm::dvec3& c) { return glm::clamp(c, 0.0, 1.0); }
+
+}  // namespace
+
+std::vector<EyeLight> eye_lights(const Scene& scene) {
+  const glm::dmat4 view = view_matrix(scene.camera);
+  std::vector<EyeLight> out;
+  for (const Light& light : scene.lights) {
+    if (!light.enabled) continue;
+    const glm::dmat4 m = light.space == LightSpace::world ? view : glm::dmat4(1.0);
+    const glm::dvec4 p = m * light.position;
+    EyeLight eye;
+    eye.positional = !light.directional();
+    if (eye.positional)
+      eye.position = glm::dvec3(p) / p.w;
+    else
+      eye.direction = safe_normalize(glm::dvec3(p));
+    eye.attenuation = {light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation};
+    eye.spot = light.spot();
+    eye.spot_direction = safe_normalize(glm::dmat3(m) * light.spot_direction);
+    eye.spot_cos_cutoff = std::cos(light.spot_cutoff_deg * M_PI / 180.0);
+    eye.spot_exponent = light.spot_exponent;
+    eye.ambient = light.ambient;
+    eye.diffuse = light.diffuse;
+    eye.specular = light.specular;
+    out.push_back(eye);
+  }
+  return out;
+}
+
+glm::dvec4 LitColor::sum() const {
+  return glm::dvec4(clamp01(glm::dvec3(primary) + secondary), primary.a);
+}
+
+LitColor light_point(const LightModel& model, const std::vector<EyeLight>& lights,
+                     const Material& material, const glm::dvec3& position, glm::dvec3 normal) {
+  const glm::dvec3 n = safe_normalize(normal);
+  const glm::dvec3 view_dir = model.local_viewer ? safe_normalize(-position) : glm::dvec3(0, 0, 1);
+  glm::dvec3 primary = glm::dvec3(material.emission) + glm::dvec3(material.ambient) * glm::dvec3(model.ambient);
+  glm::dvec3 secondary(0);
+  for (const EyeLight& light : lights) {
+    glm::dvec3 light_dir = light.direction;
+    double factor = 1;
+    if (light.positional) {
+      const glm::dvec3 to_light = light.position - position;
+      const double d = glm::length(to_light);
+      light_dir = d > 0 ? to_light / d : n;  // a light on the surface: see lighting.glsl
+      factor = 1 / (light.attenuation.x + (light.attenuation.y + light.attenuation.z * d) * d);
+    }
+    if (light.spot) {
+      const double c = glm::dot(-light_dir, light.spot_direction);
+      factor *= c >= light.spot_cos_cutoff ? power(std::max(c, 0.0), light.spot_exponent) : 0.0;
+    }
+    const double n_dot_l = glm::dot(n, light_dir);
+    const glm::dvec3 lit = glm::dvec3(material.ambient) * glm::dvec3(light.ambient) +
+                           std::max(n_dot_l, 0.0) * glm::dvec3(material.diffuse) * glm::dvec3(light.diffuse);
+    glm::dvec3 specular(0);
+    if (n_dot_l > 0) {  // the specular gate f_i
+      const double base = model.specular_term == SpecularTerm::reflection
+                              ? glm::dot(glm::reflect(-light_dir, n), view_dir)
+                              : glm::dot(n, safe_normalize(light_dir + view_dir));
+      specular = power(std::max(base, 0.0), material.shininess) * glm::dvec3(material.specular) *
+                 glm::dvec3(light.specular);
+    }
+    if (model.color_control == ColorControl::separate_specular) {
+      primary += factor * lit;
+      secondary += factor * specular;
+    } else {
+      primary += factor * (lit + specular);
+    }
+  }
+  LitColor out;
+  out.primary = glm::dvec4(clamp01(primary), std::clamp(material.diffuse.a, 0.0, 1.0));
+  out.secondary = clamp01(secondary);
+  return out;
+}
+
+}  // namespace glint

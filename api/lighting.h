@@ -1,0 +1,45 @@
+// The OpenGL 2.1 lighting equation in double precision on the CPU (GL 2.1
+// spec §2.14.1, shared/GL-LIGHTING.md), and the eye-space light setup that
+// the GL renderer uploads as uniforms. The GLSL path (renderer/shaders/
+// lighting.glsl) is tested against light_point() here.
+#pragma once
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "api/scene.h"
+
+namespace glint {
+
+// One enabled light, carried to eye space as GL carries it (§2.14.2): the
+// position by the modelview current when it was specified (the viewing
+// matrix for space "world", identity for "eye"), the spot direction by that
+// matrix's upper 3x3 (Mesa light.c).
+struct EyeLight {
+  bool positional = false;
+  glm::dvec3 position{0};   // positional: the point, divided by w
+  glm::dvec3 direction{0};  // directional: unit vector towards the light
+  glm::dvec3 attenuation{1, 0, 0};
+  bool spot = false;
+  glm::dvec3 spot_direction{0, 0, -1};  // unit
+  double spot_cos_cutoff = -1;
+  double spot_exponent = 0;
+  Color ambient{0}, diffuse{0}, specular{0};
+};
+
+// The scene's enabled lights in order, in eye space.
+std::vector<EyeLight> eye_lights(const Scene& scene);
+
+struct LitColor {
+  glm::dvec4 primary{0};    // clamped c_pri, alpha = diffuse alpha
+  glm::dvec3 secondary{0};  // clamped c_sec (zero unless separateSpecular)
+  glm::dvec4 sum() const;   // the colour sum (§3.9), clamped
+};
+
+// The equation at one point. position: eye space; normal: eye space, any
+// length (normalized here, as GL_NORMALIZE does; zero stays zero).
+LitColor light_point(const LightModel& model, const std::vector<EyeLight>& lights,
+                     const Material& material, const glm::dvec3& position, glm::dvec3 normal);
+
+}  // namespace glint

@@ -1,0 +1,160 @@
+#include "renderer/programs.h"
+
+#include <sstream>
+#include <string_view>
+#include <vector>
+
+#include "renderer/error.h"
+
+namespace glint {
+
+std::string_view embedded_shader(std::string_view name);  // generated (cmake/embed.cmake)
+
+namespace {
+
+bool bit(std::uint8_t mask, int i) { return (mask >> i) & 1u; }
+
+std::string bool_array(const char* name, std::uint8_t mask, int count) {
+  std::string text = "const bool " + std::string(name) + "[" + std::to_string(count) + "] = bool[](";
+  for (int i = 0; i < count; ++i) text += std::string(i ? ", " : "") + (bit(mask, i) ? "true" : "false");
+  return text + ");\n";
+}
+
+GLuint compile_stage(GLenum stage, const std::string& source, const ProgramKey& key) {
+  GLuint shader = glCreateShader(stage);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = GL_FALSE;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (ok == GL_TRUE) return shader;
+  GLint length = 0;
+  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+  std::string log(static_cast<std::size_t>(length > 0 ? length : 1), '\0');
+  glGetShaderInfoLog(shader, length, nullptr, log.data());
+  glDeleteShader(shader);
+  throw Error(std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+              " shader failed to compile for key [" + key.describe() + "]: " + log);
+}
+
+Program link_program(const ProgramKey& key) {
+  const std::string common = program_prelude(key) + std::string(embedded_shader("lighting.glsl"));
+  GLuint vertex = compile_stage(GL_VERTEX_SHADER, common + std::string(embedded_shader("glint.vert")), key);
+  GLuint fragment = compile_stage(GL_FRAGMENT_SHADER, common + std::string(embedded_shader("glint.frag")), key);
+  GLuint id = glCreateProgram();
+  glAttachShader(id, vertex);
+  glAttachShader(id, fragment);
+  glLinkProgram(id);
+  glDeleteShader(vertex);
+  glDeleteShader(fragment);
+  GLint ok = GL_FALSE;
+  glGetProgramiv(id, GL_LINK_STATUS, &ok);
+  if (ok != GL_TRUE) {
+    char log[4096] = {};
+    glGetProgramInfoLog(id, sizeof log, nullptr, log);
+    glDeleteProgram(id);
+    throw Error("program failed to link for key [" + key.describe() + "]: " + log);
+  }
+  auto at = [id](const char* name) { return glGetUniformLocation(id, name); };
+  Program program;
+  program.id = id;
+  program.uniforms = UniformLocations{
+      at("u_modelview"),         at("u_mvp"),               at("u_normal_matrix"),
+      at("u_light_position"),    at("u_light_attenuation"), at("u_spot_direction"),
+      at("u_spot_cos_cutoff"),   at("u_spot_exponent"),     at("u_half_vector"),
+      at("u_ambient_product"),   at("u_diffuse_product"),   at("u_specular_product"),
+      at("u_scene_color"),       at("u_alpha"),             at("u_shininess")};
+  return program;
+}
+
+}  // namespace
+
+std::string ProgramKey::describe() const {
+  static const char* kShade[] = {"flat", "smooth", "phong"};
+  std::ostringstream out;
+  out << kShade[static_cast<int>(shade_model)] << " lights=" << light_count;
+  for (int i = 0; i < light_count; ++i)
+    out << (i ? "," : ":") << (bit(positional_mask, i) ? "P" : "D") << (bit(spot_mask, i) ? "S" : "")
+        << (bit(attenuated_mask, i) ? "A" : "");
+  if (reflection_term) out << " reflection";
+  if (local_viewer) out << " localViewer";
+  if (two_side) out << " twoSide";
+  if (separate_specular) out << " separateSpecular";
+  return out.str();
+}
+
+std::size_t ProgramKeyHash::operator()(const ProgramKey& key) const {
+  std::size_t h = static_cast<std::size_t>(key.shade_model);
+  for (std::size_t v : {std::size_t(key.reflection_term), std::size_t(key.local_viewer),
+                        std::size_t(key.two_side), std::size_t(key.separate_specular),
+                        std::size_t(key.light_count), std::size_t(key.positional_mask),
+                        std::size_t(key.spot_mask), std::size_t(key.attenuated_mask)})
+    h = h * 31 + v;
+  return h;
+}
+
+ProgramKey make_program_key(const Scene& scene, const Object& object) {
+  ProgramKey key;
+  key.shade_model = object.shade_model;
+  key.reflection_term = scene.light_model.specular_term == SpecularTerm::reflection;
+  key.local_viewer = scene.light_model.local_viewer;
+  key.two_side = scene.light_model.two_side;
+  key.separate_specular = scene.light_model.color_control == ColorControl::separate_specular;
+  for (const Light& light : scene.lights) {
+    if (!light.enabled) continue;
+    const auto slot = static_cast<std::uint8_t>(1u << key.light_count);
+    // A directional light has no distance: no attenuation code (§2.14.1).
+    if (!light.directional()) key.positional_mask |= slot;
+    if (!light.directional() && light.attenuated()) key.attenuated_mask |= slot;
+    if (light.spot()) key.spot_mask |= slot;
+    ++key.light_count;
+  }
+  return key;
+}
+
+std::string program_prelude(const ProgramKey& key) {
+  const int n = key.light_count;
+  std::string text = "#version 450 core\n";
+  auto define = [&text](const char* name, int value) {
+    text += "#define " + std::string(name) + " " + std::to_string(value) + "\n";
+  };
+  define("NUM_LIGHTS", n);
+  define("LOCAL_VIEWER", key.local_viewer);
+  define("TWO_SIDE", key.two_side);
+  define("SEPARATE_SPECULAR", key.separate_specular);
+  define("REFLECTION_TERM", key.reflection_term);
+  define("PER_FRAGMENT", key.shade_model == ShadeModel::phong);
+  define("FLAT", key.shade_model == ShadeModel::flat);
+  if (n > 0) {
+    // A directional light seen by an infinite viewer has a constant half
+    // vector: computed once per frame on the CPU (the seed's §4.4).
+    const auto hoisted = static_cast<std::uint8_t>(key.local_viewer ? 0 : ~key.positional_mask);
+    text += bool_array("kPositional", key.positional_mask, n);
+    text += bool_array("kSpot", key.spot_mask, n);
+    text += bool_array("kAttenuated", key.attenuated_mask, n);
+    text += bool_array("kHoistedHalf", hoisted, n);
+  }
+  return text;
+}
+
+const Program& ProgramCache::get(const ProgramKey& key) {
+  if (auto found = programs_.find(key); found != programs_.end()) {
+    lru_.splice(lru_.begin(), lru_, found->second);
+    return found->second->second;
+  }
+  if (programs_.size() >= capacity_) {
+    glDeleteProgram(lru_.back().second.id);
+    programs_.erase(lru_.back().first);
+    lru_.pop_back();
+  }
+  lru_.emplace_front(key, link_program(key));
+  ++compilations_;
+  programs_[key] = lru_.begin();
+  return lru_.front().second;
+}
+
+ProgramCache::~ProgramCache() {
+  for (const Entry& entry : lru_) glDeleteProgram(entry.second.id);
+}
+
+}  // namespace glint

@@ -1,0 +1,242 @@
+#include "renderer/renderer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <string>
+
+#include "api/lighting.h"
+#include "renderer/egl_context.h"
+#include "renderer/error.h"
+#include "renderer/framebuffer.h"
+#include "renderer/gl.h"
+#include "renderer/mesh_cache.h"
+#include "renderer/programs.h"
+
+namespace glint {
+
+void check_gl(const char* where) {
+  GLenum error = glGetError();
+  if (error != GL_NO_ERROR) {
+    char code[16];
+    std::snprintf(code, sizeof code, "0x%04x", error);
+    throw Error(std::string(where) + ": GL error " + code);
+  }
+}
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::string gl_string(GLenum name) {
+  const auto* text = reinterpret_cast<const char*>(glGetString(name));
+  return text ? text : "";
+}
+
+glm::mat4 to_float(const glm::dmat4& m) { return glm::mat4(m); }
+
+// Per-draw uniforms that depend on the material: the products of material
+// and light colours, per side (0 front, 1 back), as Mesa forms them.
+struct MaterialUniforms {
+  std::vector<glm::vec3> ambient, diffuse, specular;  // [side * n + i]
+  glm::vec3 scene_color[2];
+  float alpha[2], shininess[2];
+};
+
+MaterialUniforms material_uniforms(const Scene& scene, const std::vector<EyeLight>& lights,
+                                   const Object& object) {
+  MaterialUniforms u;
+  const Material* sides[2] = {&object.material, &object.back_material};
+  for (int side = 0; side < 2; ++side) {
+    const Material& m = *sides[side];
+    for (const EyeLight& light : lights) {
+      u.ambient.emplace_back(glm::dvec3(m.ambient) * glm::dvec3(light.ambient));
+      u.diffuse.emplace_back(glm::dvec3(m.diffuse) * glm::dvec3(light.diffuse));
+      u.specular.emplace_back(glm::dvec3(m.specular) * glm::dvec3(light.specular));
+    }
+    u.scene_color[side] = glm::dvec3(m.emission) + glm::dvec3(m.ambient) * glm::dvec3(scene.light_model.ambient);
+    u.alpha[side] = static_cast<float>(m.diffuse.a);
+    u.shininess[side] = static_cast<float>(m.shininess);
+  }
+  return u;
+}
+
+// The scene's lights as uniform arrays (eye space, float).
+struct LightUniforms {
+  std::vector<glm::vec3> position, attenuation, spot_direction, half_vector;
+  std::vector<float> spot_cos_cutoff, spot_exponent;
+};
+
+LightUniforms light_uniforms(const std::vector<EyeLight>& lights) {
+  LightUniforms u;
+  for (const EyeLight& light : lights) {
+    u.position.emplace_back(light.positional ? light.position : light.direction);
+    u.attenuation.emplace_back(light.attenuation);
+    u.spot_direction.emplace_back(light.spot_direction);
+    const glm::dvec3 half = light.direction + glm::dvec3(0, 0, 1);  // infinite viewer
+    const double len = glm::length(half);
+    u.half_vector.emplace_back(len > 0 ? half / len : glm::dvec3(0));
+    u.spot_cos_cutoff.push_back(static_cast<float>(light.spot_cos_cutoff));
+    u.spot_exponent.push_back(static_cast<float>(light.spot_exponent));
+  }
+  return u;
+}
+
+void set_vec3s(GLint location, const std::vector<glm::vec3>& values) {
+  if (location >= 0 && !values.empty())
+    glUniform3fv(location, static_cast<GLsizei>(values.size()), &values[0].x);
+}
+void set_floats(GLint location, const float* values, std::size_t count) {
+  if (location >= 0 && count > 0) glUniform1fv(location, static_cast<GLsizei>(count), values);
+}
+
+void set_light_uniforms(const UniformLocations& at, const LightUniforms& u) {
+  set_vec3s(at.light_position, u.position);
+  set_vec3s(at.light_attenuation, u.attenuation);
+  set_vec3s(at.spot_direction, u.spot_direction);
+  set_vec3s(at.half_vector, u.half_vector);
+  set_floats(at.spot_cos_cutoff, u.spot_cos_cutoff.data(), u.spot_cos_cutoff.size());
+  set_floats(at.spot_exponent, u.spot_exponent.data(), u.spot_exponent.size());
+}
+
+void set_material_uniforms(const UniformLocations& at, const MaterialUniforms& u) {
+  set_vec3s(at.ambient_product, u.ambient);
+  set_vec3s(at.diffuse_product, u.diffuse);
+  set_vec3s(at.specular_product, u.specular);
+  if (at.scene_color >= 0) glUniform3fv(at.scene_color, 2, &u.scene_color[0].x);
+  set_floats(at.alpha, u.alpha, 2);
+  set_floats(at.shininess, u.shininess, 2);
+}
+
+void set_transform_uniforms(const UniformLocations& at, const glm::dmat4& projection,
+                            const glm::dmat4& modelview) {
+  const glm::mat4 mv = to_float(modelview);
+  const glm::mat4 mvp = to_float(projection * modelview);
+  // Normals go to eye space by the inverse transpose (§2.11.3), formed in double.
+  const glm::mat3 normal_matrix(glm::transpose(glm::inverse(glm::dmat3(modelview))));
+  glUniformMatrix4fv(at.modelview, 1, GL_FALSE, &mv[0][0]);
+  glUniformMatrix4fv(at.mvp, 1, GL_FALSE, &mvp[0][0]);
+  glUniformMatrix3fv(at.normal_matrix, 1, GL_FALSE, &normal_matrix[0][0]);
+}
+
+// Reads the (resolved) colour buffer, top row first.
+template <typename T>
+std::vector<T> read_pixels(const Framebuffer& fb, GLenum type) {
+  const int w = fb.spec.width, h = fb.spec.height;
+  std::vector<T> bottom_up(static_cast<std::size_t>(w) * h * 4);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.read_fbo());
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, w, h, GL_RGBA, type, bottom_up.data());
+  check_gl("glReadPixels");
+  std::vector<T> top_down(bottom_up.size());
+  const std::size_t row = static_cast<std::size_t>(w) * 4;
+  for (int y = 0; y < h; ++y)
+    std::memcpy(&top_down[static_cast<std::size_t>(y) * row],
+                &bottom_up[static_cast<std::size_t>(h - 1 - y) * row], row * sizeof(T));
+  return top_down;
+}
+
+}  // namespace
+
+struct Renderer::Impl {
+  EglContext context;
+  GlInfo info;
+  ProgramCache programs;
+  MeshCache meshes;
+  FramebufferCache framebuffers;
+
+  explicit Impl(const RendererOptions& options)
+      : context(platform_from_environment(options.platform), GlProfile::core) {
+    info.egl_platform = context.platform_name();
+    info.egl_vendor = context.egl_vendor();
+    info.egl_version = context.egl_version();
+    info.gl_vendor = gl_string(GL_VENDOR);
+    info.gl_renderer = gl_string(GL_RENDERER);
+    info.gl_version = gl_string(GL_VERSION);
+    info.glsl_version = gl_string(GL_SHADING_LANGUAGE_VERSION);
+    glGetIntegerv(GL_MAX_SAMPLES, &info.max_samples);
+    glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info.max_renderbuffer_size);
+    glGetIntegerv(GL_MAX_VIEWPORT_DIMS, info.max_viewport_dims);
+    check_gl("Renderer: querying limits");
+  }
+
+  void draw_objects(const Scene& scene, RenderStats& stats) {
+    const std::vector<EyeLight> lights = eye_lights(scene);
+    const LightUniforms light_values = light_uniforms(lights);
+    const glm::dmat4 view = view_matrix(scene.camera);
+    const glm::dmat4 projection = projection_matrix(scene.camera, scene.width, scene.height);
+    for (const Object& object : scene.objects) {
+      const Program& program = programs.get(make_program_key(scene, object));
+      glUseProgram(program.id);
+      set_transform_uniforms(program.uniforms, projection, view * model_matrix(object.transform));
+      set_light_uniforms(program.uniforms, light_values);
+      set_material_uniforms(program.uniforms, material_uniforms(scene, lights, object));
+      const GpuMesh& mesh = meshes.get(object.shape);
+      glBindVertexArray(mesh.vertex_array);
+      glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+      stats.triangles += mesh.index_count / 3;
+    }
+    glBindVertexArray(0);
+    check_gl("Renderer: draw");
+  }
+
+  Image render(const Scene& scene, RenderStats& stats) {
+    auto start = Clock::now();
+    const Framebuffer& fb = framebuffers.get({scene.width, scene.height, scene.samples, scene.format});
+    glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
+    glViewport(0, 0, scene.width, scene.height);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    const glm::vec4 background(scene.background);
+    glClearColor(background.r, background.g, background.b, background.a);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    draw_objects(scene, stats);
+    glFinish();
+    stats.timings.render_ms = ms_since(start);
+
+    start = Clock::now();
+    if (fb.resolve_fbo) {
+      glBlitNamedFramebuffer(fb.draw_fbo, fb.resolve_fbo, 0, 0, scene.width, scene.height, 0, 0,
+                             scene.width, scene.height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    }
+    Image image;
+    image.width = scene.width;
+    image.height = scene.height;
+    image.format = scene.format;
+    switch (scene.format) {
+      case ImageFormat::png: image.rgba8 = read_pixels<std::uint8_t>(fb, GL_UNSIGNED_BYTE); break;
+      case ImageFormat::png16: image.rgba16 = read_pixels<std::uint16_t>(fb, GL_UNSIGNED_SHORT); break;
+      case ImageFormat::exr: image.rgba32f = read_pixels<float>(fb, GL_FLOAT); break;
+    }
+    stats.timings.readback_ms = ms_since(start);
+    return image;
+  }
+};
+
+Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
+Renderer::~Renderer() = default;
+
+const GlInfo& Renderer::info() const { return impl_->info; }
+
+Limits Renderer::gl_limits() const {
+  Limits limits;
+  const int size = std::min({impl_->info.max_renderbuffer_size, impl_->info.max_viewport_dims[0],
+                             impl_->info.max_viewport_dims[1]});
+  limits.max_width = std::min(limits.max_width, size);
+  limits.max_height = std::min(limits.max_height, size);
+  limits.max_samples = impl_->info.max_samples;
+  return limits;
+}
+
+Image Renderer::render(const Scene& scene, RenderStats* stats) {
+  RenderStats local;
+  RenderStats& out = stats ? *stats : local;
+  out = {};
+  return impl_->render(scene, out);
+}
+
+}  // namespace glint

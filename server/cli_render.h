@@ -1,0 +1,26 @@
+// `glint render` and `glint info`: the renderer from the command line.
+#pragma once
+
+namespace glint {
+
+// glint render [scene.json | -] [--preset NAME] [-o out.png] [--format png|png16|exr]
+//              [--png-compression 0-9] [--egl surfaceless|device|auto]
+int run_render_command(int argc, char** argv);
+
+// glint info [--json] [--egl ...]: EGL platform, GL vendor/renderer/version, limits.
+int run_info_command(int argc, char** argv);
+
+}  // namespace glint
+
+#include <nlohmann/json.hpp>
+
+#include "api/limits.h"
+#include "renderer/renderer.h"
+
+namespace glint {
+
+// What `glint info --json` prints and GET /v1/info serves: the EGL platform,
+// GL strings and the limits in force.
+nlohmann::json info_json(const GlInfo& gl, const Limits& limits);
+
+}  // namespace glint
