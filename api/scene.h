@@ -34,6 +34,8 @@ struct Camera {
   double fovy_deg = 45;  // perspective only
   double left = -1, right = 1, bottom = -1, top = 1;  // ortho only
   double near_plane = 0.1, far_plane = 100;
+
+  friend bool operator==(const Camera&, const Camera&) = default;
 };
 
 struct LightModel {
@@ -42,6 +44,8 @@ struct LightModel {
   bool two_side = false;            // GL_LIGHT_MODEL_TWO_SIDE
   ColorControl color_control = ColorControl::single;
   SpecularTerm specular_term = SpecularTerm::half_vector;
+
+  friend bool operator==(const LightModel&, const LightModel&) = default;
 };
 
 struct Light {
@@ -61,6 +65,8 @@ struct Light {
   bool attenuated() const {
     return constant_attenuation != 1 || linear_attenuation != 0 || quadratic_attenuation != 0;
   }
+
+  friend bool operator==(const Light&, const Light&) = default;
 };
 
 // GL_LIGHTi's initial state (Table 2.10): light 0 is white, lights 1-7 black.
@@ -72,6 +78,8 @@ struct Material {
   Color specular{0, 0, 0, 1};
   Color emission{0, 0, 0, 1};
   double shininess = 0;  // [0,128]
+
+  friend bool operator==(const Material&, const Material&) = default;
 };
 
 enum class ShapeKind {
@@ -99,13 +107,20 @@ struct Shape {
   // indices empty (consecutive triples) or triangles.
   std::vector<double> positions, normals;
   std::vector<std::uint32_t> indices;
+
+  friend bool operator==(const Shape&, const Shape&) = default;
 };
+
+// A shape of the kind with the defaults of SCENE-V1.md's shape table.
+Shape default_shape(ShapeKind kind);
 
 struct TransformStep {
   enum class Kind { translate, rotate, scale, matrix } kind = Kind::translate;
   // translate/scale: x,y,z in [0..2]; rotate: angle_deg, x, y, z;
   // matrix: 16 numbers, column-major.
   std::array<double, 16> values{};
+
+  friend bool operator==(const TransformStep&, const TransformStep&) = default;
 };
 
 struct Object {
@@ -114,6 +129,8 @@ struct Object {
   Material material;
   Material back_material;  // used for back faces when lightModel.twoSide
   ShadeModel shade_model = ShadeModel::smooth;  // the scene's unless overridden
+
+  friend bool operator==(const Object&, const Object&) = default;
 };
 
 struct Scene {
@@ -126,6 +143,8 @@ struct Scene {
   LightModel light_model;
   std::vector<Light> lights{default_light(0)};
   std::vector<Object> objects;
+
+  friend bool operator==(const Scene&, const Scene&) = default;
 };
 
 // The object's modelling matrix: its transform steps composed in CTM order

@@ -185,6 +185,7 @@ struct Renderer::Impl {
 
   Image render(const Scene& scene, RenderStats& stats) {
     auto start = Clock::now();
+    context.make_current();  // another context (a test's) may have been made current
     const Framebuffer& fb = framebuffers.get({scene.width, scene.height, scene.samples, scene.format});
     glBindFramebuffer(GL_FRAMEBUFFER, fb.draw_fbo);
     glViewport(0, 0, scene.width, scene.height);
