@@ -1,0 +1,159 @@
+// Golden images: every preset (tests/golden/presets/<name>.png) and every
+// shape in all three shade models (tests/golden/shapes/<shape>/scene.json +
+// expected.png), compared with OpenImageIO's ImageBufAlgo::compare.
+//
+// Tolerances (8-bit levels, per channel):
+//   - warn above 1 level: llvmpipe is deterministic for one Mesa/LLVM build
+//     (the same scene gives the same bytes), but another CPU's SIMD width or
+//     another LLVM may contract a*b+c into an FMA and move a value across a
+//     rounding boundary: one level, never more, away from edges.
+//   - fail when more than 0.1% of the pixels are off by more than 1 level,
+//     or any pixel by more than 32 levels: a changed edge pixel (coverage
+//     decided by one ulp of a vertex) may differ by a lot, but only along
+//     silhouettes, which are well under 0.1% of these images.
+// On failure actual.png and diff.png go to the build tree, never the source
+// tree, and the worst pixel is printed.
+//
+// Regenerate after an intended change (then look at every changed image):
+//   GLINT_UPDATE_GOLDENS=1 build/tests/renderer_tests --gtest_filter='Golden*'
+#include <gtest/gtest.h>
+
+#include <OpenImageIO/imagebuf.h>
+#include <OpenImageIO/imagebufalgo.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "api/parse.h"
+#include "api/presets.h"
+#include "renderer/image_io.h"
+#include "renderer/renderer.h"
+
+namespace glint {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kWarnLevels = 1.0;
+constexpr double kFailFraction = 0.001;
+constexpr double kHardFailLevels = 32.0;
+
+const fs::path kGoldenDir = fs::path(GLINT_SOURCE_DIR) / "tests" / "golden";
+const fs::path kOutputDir = fs::path(GLINT_BINARY_DIR) / "golden-output";
+
+Renderer& shared_renderer() {
+  static Renderer renderer;  // one context for the whole suite
+  return renderer;
+}
+
+OIIO::ImageBuf to_buffer(const Image& image) {
+  OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);
+  OIIO::ImageBuf buffer(spec);
+  buffer.set_pixels(OIIO::ROI::All(), OIIO::TypeDesc::UINT8, image.rgba8.data());
+  return buffer;
+}
+
+void write_png(const fs::path& path, const Image& image) {
+  fs::create_directories(path.parent_path());
+  const std::vector<std::uint8_t> bytes = encode_image(image);
+  std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()),
+                                              static_cast<std::streamsize>(bytes.size()));
+}
+
+// Renders the scene and compares it with the golden PNG at `expected_path`.
+void check_golden(const nlohmann::json& document, const fs::path& expected_path, const std::string& name) {
+  Renderer& renderer = shared_renderer();
+  ParseResult parsed = parse_scene(document, renderer.gl_limits());
+  ASSERT_TRUE(parsed.ok()) << name << ": " << to_string(parsed.problems.front());
+  Scene scene = *parsed.scene;
+  scene.format = ImageFormat::png;
+  const Image actual = renderer.render(scene);
+  if (std::getenv("GLINT_UPDATE_GOLDENS") != nullptr) {
+    write_png(expected_path, actual);
+    std::printf("[ updated  ] %s\n", expected_path.c_str());
+    return;
+  }
+  ASSERT_TRUE(fs::exists(expected_path)) << expected_path << " missing: run with GLINT_UPDATE_GOLDENS=1";
+  OIIO::ImageBuf expected(expected_path.string());
+  ASSERT_TRUE(expected.read(0, 0, true, OIIO::TypeDesc::FLOAT)) << expected.geterror();
+  ASSERT_EQ(expected.spec().width, actual.width);
+  ASSERT_EQ(expected.spec().height, actual.height);
+  const OIIO::ImageBuf actual_buffer = to_buffer(actual);
+  const auto result = OIIO::ImageBufAlgo::compare(actual_buffer, expected, kWarnLevels / 255.0 + 1e-6,
+                                                  kWarnLevels / 255.0 + 1e-6);
+  const double pixels = double(actual.width) * actual.height;
+  const double fraction_off = double(result.nfail) / pixels;
+  std::printf("[ golden   ] %-28s max %.0f levels at (%d,%d), %.4f%% beyond %g, PSNR %.1f\n", name.c_str(),
+              result.maxerror * 255, result.maxx, result.maxy, 100 * fraction_off, kWarnLevels,
+              result.PSNR);
+  const bool failed = fraction_off > kFailFraction || result.maxerror * 255 > kHardFailLevels + 1e-9;
+  if (failed) {
+    const fs::path out = kOutputDir / name;
+    write_png(out / "actual.png", actual);
+    OIIO::ImageBuf diff = OIIO::ImageBufAlgo::absdiff(actual_buffer, expected);
+    diff = OIIO::ImageBufAlgo::mul(diff, 16.0f);
+    fs::create_directories(out);
+    diff.write((out / "diff.png").string(), OIIO::TypeDesc::UINT8);
+  }
+  EXPECT_FALSE(failed) << name << ": " << result.nfail << " pixels beyond " << kWarnLevels
+                       << " level(s), worst " << result.maxerror * 255 << " at (" << result.maxx << ","
+                       << result.maxy << "); see " << (kOutputDir / name);
+}
+
+// GoogleTest names allow no '-'.
+std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+class GoldenPreset : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenPreset, MatchesExpectedImage) {
+  auto document = preset_scene(GetParam());
+  ASSERT_TRUE(document.has_value());
+  check_golden(*document, kGoldenDir / "presets" / (GetParam() + ".png"), "preset-" + GetParam());
+}
+
+std::vector<std::string> preset_names() {
+  std::vector<std::string> names;
+  for (const PresetInfo& info : list_presets()) names.push_back(info.name);
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, GoldenPreset, ::testing::ValuesIn(preset_names()),
+                         test_name);
+
+class GoldenCase : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenCase, MatchesExpectedImage) {
+  const fs::path dir = kGoldenDir / "cases" / GetParam();
+  std::ifstream in(dir / "scene.json");
+  ASSERT_TRUE(in) << dir / "scene.json";
+  std::stringstream text;
+  text << in.rdbuf();
+  check_golden(nlohmann::json::parse(text.str()), dir / "expected.png", GetParam());
+}
+
+std::vector<std::string> case_names() {
+  std::vector<std::string> names;
+  for (const auto& entry : fs::directory_iterator(kGoldenDir / "cases"))
+    if (fs::exists(entry.path() / "scene.json")) names.push_back(entry.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Cases, GoldenCase, ::testing::ValuesIn(case_names()), test_name);
+
+TEST(GoldenSuite, CoversEveryPresetAndShape) {
+  EXPECT_GE(preset_names().size(), 9u);
+  for (const char* shape : {"sphere", "cube", "cone", "cylinder", "torus", "disk", "square", "teapot",
+                            "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"})
+    EXPECT_TRUE(fs::exists(kGoldenDir / "cases" / (std::string("shape-") + shape) / "scene.json")) << shape;
+}
+
+}  // namespace
+}  // namespace glint
