@@ -29,11 +29,15 @@ struct ParseResult {
   bool ok() const { return problems.empty(); }
 };
 
-// Validates and defaults a parsed JSON document.
+// Validates and defaults a parsed JSON document. Problems come in the
+// document's key order: an ordered_json keeps the order the text had, a json
+// sorts keys (nlohmann's std::map).
 ParseResult parse_scene(const nlohmann::json& document, const Limits& limits = {});
+ParseResult parse_scene(const nlohmann::ordered_json& document, const Limits& limits = {});
 
-// Parses text first; malformed JSON is one problem with code "malformed_json"
-// whose message gives the line and column.
+// Parses text first (into an ordered_json); malformed JSON, numbers beyond
+// double (1e400) included, is one problem with code "malformed_json" whose
+// message gives the byte offset, line and column. Never throws for any input.
 ParseResult parse_scene_text(std::string_view text, const Limits& limits = {});
 
 // "/lights/2/spotCutoff: out_of_range: expected 0..90 or 180, got 120"

@@ -1,0 +1,60 @@
+// The canonical form: every field of the model, defaults applied, written
+// through the same tables the validator reads (api/schema.h), so that nothing
+// the parser accepts can be left out. Colours are always 4 numbers, materials
+// are inlined, objects carry only their shape kind's parameters, transform steps stay
+// steps (scale always as 3 numbers). Keys come out sorted (nlohmann::json).
+#include "api/canonical.h"
+
+#include "api/parse_internal.h"
+#include "api/schema.h"
+
+namespace glint {
+namespace {
+
+using nlohmann::json;
+
+// The shape's kind under "shape" and its kind's parameters beside it.
+void add_shape(json& out, const Shape& shape) {
+  out.update(detail::fields_json(shape_fields(shape.kind), shape));
+  out["shape"] = detail::value_json(shape.kind);
+  // A mesh without normals or indices has none in the model; [] would not
+  // parse back (and does not mean "absent").
+  if (shape.kind == ShapeKind::mesh && shape.normals.empty()) out.erase("normals");
+  if (shape.kind == ShapeKind::mesh && shape.indices.empty()) out.erase("indices");
+}
+
+json step_json(const TransformStep& step) {
+  const TransformStepSpec& spec = transform_step_specs()[static_cast<std::size_t>(step.kind)];
+  json values = json::array();
+  for (int i = 0; i < spec.length; ++i) values.push_back(detail::value_json(step.values[i]));
+  return {{std::string(spec.name), values}};
+}
+
+json object_json(const Object& object) {
+  json out = detail::fields_json(object_fields(), object);
+  add_shape(out, object.shape);
+  out["transform"] = json::array();
+  for (const TransformStep& step : object.transform) out["transform"].push_back(step_json(step));
+  out["material"] = detail::fields_json(material_fields(), object.material);
+  out["backMaterial"] = detail::fields_json(material_fields(), object.back_material);
+  return out;
+}
+
+}  // namespace
+
+json canonical_json(const Scene& scene) {
+  json out = detail::fields_json(scene_fields(), scene);
+  out["camera"] = detail::fields_json(camera_fields(), scene.camera);
+  out["lightModel"] = detail::fields_json(light_model_fields(), scene.light_model);
+  out["lights"] = json::array();
+  for (const Light& light : scene.lights)
+    out["lights"].push_back(detail::fields_json(light_fields(), light));
+  out["materials"] = json::object();
+  out["objects"] = json::array();
+  for (const Object& object : scene.objects) out["objects"].push_back(object_json(object));
+  return out;
+}
+
+std::string canonical_text(const Scene& scene) { return canonical_json(scene).dump(); }
+
+}  // namespace glint

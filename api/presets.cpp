@@ -1,0 +1,54 @@
+// The presets embedded from presets/*.json (api/embedded.h). Each file is a
+// scene plus "title" and "description", which are not scene keys.
+#include "api/presets.h"
+
+#include <algorithm>
+
+#include "api/embedded.h"
+
+namespace glint {
+namespace {
+
+constexpr std::string_view kExtension = ".json";
+
+std::optional<std::string_view> file_of(std::string_view name) {
+  for (std::string_view file : embedded_preset_names())
+    if (file.size() == name.size() + kExtension.size() && file.starts_with(name) &&
+        file.ends_with(kExtension))
+      return file;
+  return std::nullopt;
+}
+
+std::string text_member(const nlohmann::json& document, const char* key) {
+  const auto found = document.find(key);
+  return found != document.end() && found->is_string() ? found->get<std::string>() : "";
+}
+
+}  // namespace
+
+std::vector<PresetInfo> list_presets() {
+  std::vector<PresetInfo> presets;
+  for (std::string_view file : embedded_preset_names()) {
+    if (!file.ends_with(kExtension)) continue;
+    const std::string name(file.substr(0, file.size() - kExtension.size()));
+    // A preset that is not valid JSON is listed with empty texts; the tests
+    // (tests/api/presets_test.cpp) keep every preset valid.
+    const auto document = nlohmann::json::parse(embedded_preset(file), nullptr, false);
+    presets.push_back({name, text_member(document, "title"), text_member(document, "description")});
+  }
+  std::sort(presets.begin(), presets.end(),
+            [](const PresetInfo& a, const PresetInfo& b) { return a.name < b.name; });
+  return presets;
+}
+
+std::optional<nlohmann::json> preset_scene(std::string_view name) {
+  const std::optional<std::string_view> file = file_of(name);
+  if (!file) return std::nullopt;
+  auto document = nlohmann::json::parse(embedded_preset(*file), nullptr, false);
+  if (document.is_discarded() || !document.is_object()) return std::nullopt;
+  document.erase("title");
+  document.erase("description");
+  return document;
+}
+
+}  // namespace glint

@@ -1,0 +1,137 @@
+// The scene model's defaults and the matrices of its transforms, computed as
+// the GL 2.1 fixed-function pipeline and GLU 9.0 compute them, in double.
+#include "api/scene.h"
+
+#include <cassert>
+#include <cmath>
+#include <numbers>
+
+#include <glm/gtc/type_ptr.hpp>
+
+namespace glint {
+namespace {
+
+double radians(double degrees) { return degrees * std::numbers::pi / 180.0; }
+
+glm::dmat4 translate_matrix(const std::array<double, 16>& v) {
+  glm::dmat4 m(1.0);
+  m[3] = glm::dvec4(v[0], v[1], v[2], 1.0);
+  return m;
+}
+
+glm::dmat4 scale_matrix(const std::array<double, 16>& v) {
+  glm::dmat4 m(1.0);
+  m[0][0] = v[0];
+  m[1][1] = v[1];
+  m[2][2] = v[2];
+  return m;
+}
+
+// glRotate (GL 2.1 spec §2.11.2): the axis is normalized first, as GL does.
+glm::dmat4 rotate_matrix(const std::array<double, 16>& v) {
+  const glm::dvec3 axis = glm::normalize(glm::dvec3(v[1], v[2], v[3]));
+  const double c = std::cos(radians(v[0]));
+  const double s = std::sin(radians(v[0]));
+  const double x = axis.x, y = axis.y, z = axis.z;
+  glm::dmat4 m(1.0);  // m[column][row]
+  m[0] = {x * x * (1 - c) + c, y * x * (1 - c) + z * s, x * z * (1 - c) - y * s, 0};
+  m[1] = {x * y * (1 - c) - z * s, y * y * (1 - c) + c, y * z * (1 - c) + x * s, 0};
+  m[2] = {x * z * (1 - c) + y * s, y * z * (1 - c) - x * s, z * z * (1 - c) + c, 0};
+  return m;
+}
+
+glm::dmat4 step_matrix(const TransformStep& step) {
+  switch (step.kind) {
+    case TransformStep::Kind::translate:
+      return translate_matrix(step.values);
+    case TransformStep::Kind::rotate:
+      return rotate_matrix(step.values);
+    case TransformStep::Kind::scale:
+      return scale_matrix(step.values);
+    case TransformStep::Kind::matrix:
+      return glm::make_mat4(step.values.data());  // column-major, as glMultMatrixd
+  }
+  assert(!"glint::step_matrix(): unknown step kind");
+  return glm::dmat4(1.0);
+}
+
+}  // namespace
+
+Light default_light(int index) {
+  assert(index >= 0 && index < 8 && "glint::default_light(): index out of range");
+  Light light;
+  if (index == 0) {
+    light.diffuse = {1, 1, 1, 1};
+    light.specular = {1, 1, 1, 1};
+  }
+  return light;
+}
+
+Shape default_shape(ShapeKind kind) {
+  Shape shape;
+  shape.kind = kind;
+  switch (kind) {
+    case ShapeKind::cone:
+      shape.stacks = 8;
+      break;
+    case ShapeKind::cylinder:
+      shape.stacks = 1;
+      break;
+    case ShapeKind::torus:
+      shape.inner_radius = 0.25;
+      break;
+    default:  // the struct's own defaults are the sphere's, the disk's, ...
+      break;
+  }
+  return shape;
+}
+
+glm::dmat4 model_matrix(const std::vector<TransformStep>& steps) {
+  glm::dmat4 m(1.0);
+  for (const TransformStep& step : steps) m = m * step_matrix(step);  // post-multiply, as GL
+  return m;
+}
+
+// gluLookAt as GLU 9.0's libutil/project.c computes it: side = f × up and
+// up' = side × f, with only f and side normalized.
+glm::dmat4 view_matrix(const Camera& camera) {
+  const glm::dvec3 forward = glm::normalize(camera.center - camera.eye);
+  const glm::dvec3 side = glm::normalize(glm::cross(forward, camera.up));
+  const glm::dvec3 up = glm::cross(side, forward);
+  glm::dmat4 m(1.0);  // rows: side, up, -forward
+  for (int i = 0; i < 3; ++i) {
+    m[i][0] = side[i];
+    m[i][1] = up[i];
+    m[i][2] = -forward[i];
+  }
+  glm::dmat4 translate(1.0);
+  translate[3] = glm::dvec4(-camera.eye, 1.0);
+  return m * translate;
+}
+
+// gluPerspective (GLU 9.0 project.c) with aspect = width / height, or glOrtho
+// (GL 2.1 spec §2.11.2).
+glm::dmat4 projection_matrix(const Camera& camera, int width, int height) {
+  const double n = camera.near_plane, f = camera.far_plane;
+  glm::dmat4 m(1.0);
+  if (camera.projection == Projection::perspective) {
+    const double aspect = static_cast<double>(width) / height;
+    const double half = radians(camera.fovy_deg / 2);
+    const double cotangent = std::cos(half) / std::sin(half);
+    m[0][0] = cotangent / aspect;
+    m[1][1] = cotangent;
+    m[2][2] = -(f + n) / (f - n);
+    m[2][3] = -1;
+    m[3][2] = -2 * n * f / (f - n);
+    m[3][3] = 0;
+    return m;
+  }
+  const double l = camera.left, r = camera.right, b = camera.bottom, t = camera.top;
+  m[0][0] = 2 / (r - l);
+  m[1][1] = 2 / (t - b);
+  m[2][2] = -2 / (f - n);
+  m[3] = {-(r + l) / (r - l), -(t + b) / (t - b), -(f + n) / (f - n), 1};
+  return m;
+}
+
+}  // namespace glint
