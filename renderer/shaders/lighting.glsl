@@ -48,6 +48,7 @@ vec3 safe_normalize(vec3 v) {
   return len > 0.0 ? v / len : vec3(0.0);
 }
 
+#if NUM_LIGHTS > 0
 float attenuation(int i, float d) {
   vec3 k = u_light_attenuation[i];
   return 1.0 / (k.x + (k.y + k.z * d) * d);
@@ -69,6 +70,7 @@ float specular_term(int i, vec3 n, vec3 light_dir, vec3 view_dir, float shinines
   return power(max(dot(n, h), 0.0), shininess);
 #endif
 }
+#endif  // NUM_LIGHTS > 0
 
 struct LitColor {
   vec4 primary;

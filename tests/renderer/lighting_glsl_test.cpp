@@ -188,8 +188,9 @@ void run_batch(Renderer& renderer, std::uint64_t seed, ShadeModel shade, Measure
 
 class LightingGlsl : public ::testing::TestWithParam<ShadeModel> {};
 
-// Measured on llvmpipe (Mesa 22.3.6): max 1.7e-5 per fragment, 1.5e-5 per
-// vertex over 12,800 cases each (see the printed line). The bound, 2e-4, is a
+// Measured on llvmpipe (Mesa 22.3.6, LLVM 15): max 1.1e-5 per vertex and
+// 1.0e-5 per fragment over 12,789 and 12,790 cases, mean 4e-8 (the printed
+// "[ measured ]" line; 10-11 cases near a discontinuity skipped). The bound, 2e-4, is a
 // twentieth of one 8-bit level: float32 arithmetic with pow up to exponent
 // 128 amplifies a relative error of 6e-8 by up to ~128, and the driver's pow
 // (exp2/log2) adds its own; anything past it is a real difference.
