@@ -127,9 +127,17 @@ std::vector<Light> read_lights(Context& ctx, const std::string& pointer, const J
   return lights;
 }
 
-void check_totals(Context& ctx, const Scene& scene) {
+bool has_problem_at(const std::vector<Problem>& problems, std::string_view pointer) {
+  return std::any_of(problems.begin(), problems.end(),
+                     [&](const Problem& p) { return p.pointer == pointer; });
+}
+
+// Whole-scene limits. The pixel count is checked only when width and height
+// themselves are valid (a rejected one would be counted at its default).
+void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scene& scene) {
   const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
-  if (pixels > ctx.limits().max_pixels)
+  const bool size_valid = !has_problem_at(problems, "/width") && !has_problem_at(problems, "/height");
+  if (size_valid && pixels > ctx.limits().max_pixels)
     ctx.report("", "too_many_pixels",
                "expected width × height <= " + std::to_string(ctx.limits().max_pixels) +
                    " pixels (this server's limit), got " + std::to_string(scene.width) + " × " +
@@ -144,8 +152,9 @@ void check_totals(Context& ctx, const Scene& scene) {
 
 // Keeps the first kMaxProblems and one too_many_problems after them.
 void cap_problems(std::vector<Problem>& problems) {
-  std::erase_if(problems, [](const Problem& p) { return p.code == "too_many_problems"; });
-  if (problems.size() <= kMaxProblems) return;
+  const auto dropped =
+      std::erase_if(problems, [](const Problem& p) { return p.code == "too_many_problems"; });
+  if (problems.size() <= kMaxProblems && dropped == 0) return;
   problems.resize(kMaxProblems);
   problems.push_back({"", "too_many_problems",
                       "expected at most " + std::to_string(kMaxProblems) +
@@ -186,7 +195,7 @@ ParseResult parse_document(const J& document, const Limits& limits) {
   Scene scene;
   if (!expect_object(ctx, "", document)) return result;
   read_top_level(ctx, result.problems, document, scene);
-  check_totals(ctx, scene);
+  check_totals(ctx, result.problems, scene);
   cap_problems(result.problems);
   if (result.ok()) result.scene = std::move(scene);
   return result;

@@ -43,7 +43,8 @@ class ErrorLocator : public nlohmann::json_sax<Json> {
 
 // nlohmann's position counts the characters read, the offending one included.
 std::string location_text(std::string_view text, std::size_t position) {
-  const std::size_t offset = position == 0 ? 0 : std::min(position, text.size()) - 1;
+  const std::size_t read = std::min(position, text.size());
+  const std::size_t offset = read == 0 ? 0 : read - 1;
   std::size_t line = 1, column = 1;
   for (std::size_t i = 0; i < offset; ++i) {
     if (text[i] == '\n') {

@@ -82,21 +82,21 @@ std::string join_quoted(const std::vector<std::string_view>& names) {
   return text;
 }
 
+// Optimal string alignment distance, case-insensitive: an adjacent
+// transposition ("widht") counts as one edit.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
+  const auto lower = [](char c) { return std::tolower(static_cast<unsigned char>(c)); };
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i)
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (same ? 0 : 1)});
-      diagonal = above;
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
-  }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 template <class J>
@@ -299,7 +299,8 @@ void report_unknown_field(Context& ctx, const std::string& pointer, std::string_
                           const std::vector<std::string_view>& allowed) {
   std::string message = "expected one of " + join_quoted(allowed) + ", got " + json_quoted(key);
   for (std::string_view name : allowed)
-    if (edit_distance(key, name) <= std::max<std::size_t>(1, name.size() / 4)) {
+    if (key.size() < 2 * name.size() + 2 &&
+        edit_distance(key, name) <= std::max<std::size_t>(1, name.size() / 4)) {
       message += " (did you mean " + json_quoted(name) + "?)";
       break;
     }

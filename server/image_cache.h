@@ -1,0 +1,49 @@
+// A bounded in-memory cache of encoded images, least recently used first out,
+// bounded by the bytes it holds. Keys are ETags (server/etag.h), so
+// equivalent scenes share an entry. Thread-safe.
+#pragma once
+
+#include <cstdint>
+#include <list>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace glint {
+
+struct CachedImage {
+  std::vector<std::uint8_t> bytes;
+  std::string mime_type;
+  std::int64_t triangles = 0;
+};
+
+class ImageCache {
+ public:
+  explicit ImageCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}
+
+  // nullptr on a miss; counts the hit or miss.
+  std::shared_ptr<const CachedImage> find(const std::string& key);
+  // An image larger than the whole budget is not kept.
+  void insert(const std::string& key, std::shared_ptr<const CachedImage> image);
+
+  std::size_t bytes() const;
+  std::size_t entries() const;
+  std::size_t max_bytes() const { return max_bytes_; }
+  std::uint64_t hits() const;
+  std::uint64_t misses() const;
+
+ private:
+  using Entry = std::pair<std::string, std::shared_ptr<const CachedImage>>;
+  void evict_to(std::size_t budget);  // mutex_ held
+
+  const std::size_t max_bytes_;
+  mutable std::mutex mutex_;
+  std::list<Entry> recency_;  // most recently used first
+  std::unordered_map<std::string, std::list<Entry>::iterator> index_;
+  std::size_t bytes_ = 0;
+  std::uint64_t hits_ = 0, misses_ = 0;
+};
+
+}  // namespace glint

@@ -1,0 +1,139 @@
+#include "server/openapi.h"
+
+#include "api/schema.h"
+#include "server/version.h"
+
+namespace glint {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json ref(const char* name) { return {{"$ref", std::string("#/components/schemas/") + name}}; }
+Json response_ref(const char* name) { return {{"$ref", std::string("#/components/responses/") + name}}; }
+
+Json problem_response(const char* description) {
+  return {{"description", description}, {"content", {{"application/problem+json", {{"schema", ref("Problem")}}}}}};
+}
+
+Json timing_headers() {
+  return {{"Server-Timing", {{"description", "parse, queue, render, readback, encode and total durations in ms"},
+                             {"schema", {{"type", "string"}}}}},
+          {"X-Request-Id", {{"description", "the request's id (the client's own X-Request-Id if it sent one)"},
+                            {"schema", {{"type", "string"}}}}}};
+}
+
+Json json_response(const char* description, Json schema) {
+  return {{"description", description},
+          {"headers", timing_headers()},
+          {"content", {{"application/json", {{"schema", std::move(schema)}}}}}};
+}
+
+Json image_responses() {
+  Json image_headers = timing_headers();
+  image_headers["ETag"] = {{"description", "strong; from the canonical scene, so equivalent scenes share it"},
+                           {"schema", {{"type", "string"}}}};
+  return {{"200", {{"description", "the rendered image"},
+                   {"headers", image_headers},
+                   {"content", {{"image/png", {{"schema", {{"type", "string"}, {"contentMediaType", "image/png"}}}}},
+                                {"image/x-exr", {{"schema", {{"type", "string"}, {"contentMediaType", "image/x-exr"}}}}}}}}},
+          {"304", {{"description", "If-None-Match matched the image's ETag"}, {"headers", timing_headers()}}},
+          {"400", problem_response("malformed JSON (with line and column), or no scene given")},
+          {"413", problem_response("the body is over --max-body")},
+          {"415", problem_response("the body is not application/json")},
+          {"422", problem_response("the scene breaks the contract; `errors` lists every problem")},
+          {"500", problem_response("an internal fault, such as a render worker crash")},
+          {"503", response_ref("Unavailable")}};
+}
+
+Json get_operation(const char* id, const char* summary, Json responses) {
+  return {{"get", {{"operationId", id}, {"summary", summary}, {"responses", std::move(responses)}}}};
+}
+
+Json paths() {
+  Json if_none_match = {{"name", "If-None-Match"}, {"in", "header"}, {"schema", {{"type", "string"}}}};
+  Json paths;
+  paths["/v1/render"] = {
+      {"post", {{"operationId", "renderScene"},
+                {"summary", "Render a scene"},
+                {"parameters", {if_none_match}},
+                {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", ref("Scene")}}}}}}},
+                {"responses", image_responses()}}},
+      {"get", {{"operationId", "renderSceneQuery"},
+               {"summary", "Render a scene given in the query string (for <img src> and bare curl)"},
+               {"parameters", {{{"name", "scene"}, {"in", "query"}, {"required", true},
+                                {"description", "the scene JSON, URL-encoded"},
+                                {"content", {{"application/json", {{"schema", ref("Scene")}}}}}},
+                               if_none_match}},
+               {"responses", image_responses()}}}};
+  paths["/v1/presets"] = get_operation(
+      "listPresets", "The built-in scenes",
+      {{"200", json_response("name, title and description of each preset", {{"type", "array"}, {"items", ref("PresetInfo")}})}});
+  paths["/v1/presets/{name}"] = get_operation(
+      "getPreset", "A preset's scene JSON",
+      {{"200", json_response("the scene", ref("Scene"))}, {"404", problem_response("no preset of that name")}});
+  paths["/v1/presets/{name}"]["get"]["parameters"] = {
+      {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}}}};
+  paths["/v1/info"] = get_operation(
+      "getInfo", "EGL platform, GL strings and the limits in force",
+      {{"200", json_response("as `glint info --json`, plus the server's settings", {{"type", "object"}})}});
+  paths["/healthz"] = get_operation("health", "The process is alive",
+                                    {{"200", json_response("alive", {{"type", "object"}})}});
+  paths["/readyz"] = get_operation("ready", "Every render worker is up",
+                                   {{"200", json_response("ready", {{"type", "object"}})},
+                                    {"503", response_ref("Unavailable")}});
+  paths["/metrics"] = get_operation(
+      "metrics", "Prometheus text format",
+      {{"200", {{"description", "counters, gauges and latency histograms"},
+                {"content", {{"text/plain", {{"schema", {{"type", "string"}}}}}}}}}});
+  paths["/openapi.json"] = get_operation("openapi", "This document",
+                                         {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}});
+  return paths;
+}
+
+Json problem_schema() {
+  Json error = {{"type", "object"},
+                {"required", {"pointer", "code", "message"}},
+                {"properties", {{"pointer", {{"type", "string"}, {"description", "JSON Pointer (RFC 6901) of the field"}}},
+                                {"code", {{"type", "string"}}},
+                                {"message", {{"type", "string"}}}}}};
+  return {{"type", "object"},
+          {"description", "RFC 9457 problem details"},
+          {"required", {"type", "title", "status", "detail", "errors"}},
+          {"properties", {{"type", {{"type", "string"}, {"format", "uri"}}},
+                          {"title", {{"type", "string"}}},
+                          {"status", {{"type", "integer"}}},
+                          {"detail", {{"type", "string"}}},
+                          {"instance", {{"type", "string"}}},
+                          {"code", {{"type", "string"}, {"description", "stable snake_case error code"}}},
+                          {"requestId", {{"type", "string"}}},
+                          {"line", {{"type", "integer"}, {"description", "malformed_json: line of the error"}}},
+                          {"column", {{"type", "integer"}, {"description", "malformed_json: column of the error"}}},
+                          {"retryAfter", {{"type", "integer"}, {"description", "seconds, as the Retry-After header"}}},
+                          {"errors", {{"type", "array"}, {"items", error}}}}}};
+}
+
+}  // namespace
+
+Json openapi_document(const Limits& limits, std::int64_t max_body) {
+  Json document;
+  document["openapi"] = "3.1.0";
+  document["info"] = {{"title", "glint"},
+                      {"version", kVersion},
+                      {"description", "Headless OpenGL fixed-function lighting, rendered over HTTP. Request bodies "
+                                      "up to " + std::to_string(max_body) + " bytes."}};
+  document["jsonSchemaDialect"] = "https://json-schema.org/draft/2020-12/schema";
+  document["paths"] = paths();
+  document["components"]["schemas"]["Scene"] = Json::parse(scene_json_schema(limits).dump());
+  document["components"]["schemas"]["Problem"] = problem_schema();
+  document["components"]["schemas"]["PresetInfo"] = {
+      {"type", "object"},
+      {"properties", {{"name", {{"type", "string"}}}, {"title", {{"type", "string"}}},
+                      {"description", {{"type", "string"}}}, {"href", {{"type", "string"}}}}}};
+  document["components"]["responses"]["Unavailable"] = {
+      {"description", "the render queue is full, a deadline passed, or workers are not ready"},
+      {"headers", {{"Retry-After", {{"schema", {{"type", "integer"}}}}}}},
+      {"content", {{"application/problem+json", {{"schema", ref("Problem")}}}}}};
+  return document;
+}
+
+}  // namespace glint

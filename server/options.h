@@ -1,0 +1,44 @@
+// `glint serve`'s settings: each flag also an environment variable
+// (--max-body <-> GLINT_MAX_BODY); a flag beats the environment, which beats
+// the default.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <variant>
+
+namespace glint {
+
+enum class LogFormat { text, json };
+
+struct ServeOptions {
+  std::string host = "127.0.0.1";
+  int port = 8080;
+  int workers = 0;  // 0: one per core
+  int queue = 64;
+  std::int64_t max_body = 4 << 20;
+  std::int64_t max_pixels = 4096LL * 4096LL;
+  std::int64_t max_triangles = 4'000'000;
+  std::int64_t cache_bytes = 256LL << 20;
+  std::string web_root;  // empty: <source>/web if it exists, else ./web
+  LogFormat log_format = LogFormat::text;
+  int deadline_ms = 30'000;
+  int http_threads = 128;  // connections served at once; keep >> expected clients
+};
+
+struct OptionsHelp {};  // --help was asked for
+
+// Reads argv ("glint", "serve", options...) and the environment. A string is an error
+// message for the user.
+std::variant<ServeOptions, OptionsHelp, std::string> parse_serve_options(
+    int argc, char** argv, const std::map<std::string, std::string>& environment);
+
+std::map<std::string, std::string> current_environment();
+std::string serve_usage();
+
+// The web root to serve: the option if given, else <source>/web, else ./web.
+std::string resolve_web_root(const std::string& option);
+
+}  // namespace glint

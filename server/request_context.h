@@ -1,0 +1,35 @@
+// Per-request state that the pre-routing handler, the route handler, the
+// error handler, the post-routing handler and the logger share. cpp-httplib
+// runs all of them for one request on the same pool thread, one request at a
+// time, so a thread_local is exactly one request's state.
+#pragma once
+
+#include <string>
+
+#include <httplib.h>
+
+#include "server/problem.h"
+#include "server/worker_pool.h"
+
+namespace glint {
+
+struct RequestContext {
+  bool active = false;  // set by the pre-routing handler
+  std::string id;
+  std::string path;  // for the problem's `instance`
+  Clock::time_point start = Clock::now();
+  std::string route = "other";  // the metrics label: a route template, "static" or "other"
+  double parse_ms = 0, queue_ms = 0, render_ms = 0, readback_ms = 0, encode_ms = 0;
+  std::string cache;  // "hit", "miss", or "" when no image was asked for
+};
+
+RequestContext& current_request();
+
+// Writes the problem as the response: status, body, Retry-After.
+void send_problem(httplib::Response& res, ProblemDetails problem);
+
+// Asks the client to close the connection after this response (used when a
+// request body is left unread on the socket).
+void close_after(httplib::Response& res);
+
+}  // namespace glint

@@ -1,0 +1,41 @@
+#include "server/service.h"
+
+#include <algorithm>
+
+namespace glint {
+
+Limits Service::limits() const {
+  Limits limits;
+  limits.max_pixels = options.max_pixels;
+  limits.max_triangles = options.max_triangles;
+  if (std::optional<protocol::Hello> hello = pool ? pool->hello() : std::nullopt) {
+    const Limits& gl = hello->gl_limits;
+    limits.max_width = std::min(limits.max_width, gl.max_width);
+    limits.max_height = std::min(limits.max_height, gl.max_height);
+    limits.max_pixels = std::min(limits.max_pixels, gl.max_pixels);
+    limits.max_samples = gl.max_samples;
+  }
+  return limits;
+}
+
+GaugeSnapshot Service::gauges() const {
+  GaugeSnapshot gauges;
+  if (pool) {
+    gauges.queue_depth = pool->queue_depth();
+    gauges.queue_capacity = pool->queue_capacity();
+    gauges.renders_in_flight = pool->in_flight();
+    gauges.worker_restarts = pool->restarts();
+    for (const WorkerStatus& worker : pool->workers()) {
+      ++gauges.workers;
+      gauges.workers_ready += worker.ready ? 1 : 0;
+    }
+  }
+  gauges.cache_hits = cache.hits();
+  gauges.cache_misses = cache.misses();
+  gauges.cache_bytes = cache.bytes();
+  gauges.cache_entries = cache.entries();
+  gauges.cache_max_bytes = cache.max_bytes();
+  return gauges;
+}
+
+}  // namespace glint

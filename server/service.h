@@ -1,0 +1,32 @@
+// What the HTTP handlers share: the settings, the worker pool, the image
+// cache and the metrics. One per `glint serve` process.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "api/limits.h"
+#include "server/image_cache.h"
+#include "server/metrics.h"
+#include "server/options.h"
+#include "server/worker_pool.h"
+
+namespace glint {
+
+struct Service {
+  explicit Service(ServeOptions serve_options)
+      : options(std::move(serve_options)), cache(static_cast<std::size_t>(options.cache_bytes)) {}
+
+  ServeOptions options;
+  std::string web_root;  // absolute, symlinks resolved; empty: no web page
+  std::unique_ptr<WorkerPool> pool;  // started once the port is bound
+  ImageCache cache;
+  Metrics metrics;
+  int png_compression = 6;  // EncodeOptions' default: the CLI's bytes
+
+  // The validator's limits: the flags, narrowed by what the GL reported.
+  Limits limits() const;
+  GaugeSnapshot gauges() const;
+};
+
+}  // namespace glint

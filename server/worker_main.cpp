@@ -1,0 +1,117 @@
+#include "server/worker_main.h"
+
+#include <sys/prctl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <cstdio>
+#include <exception>
+#include <limits>
+#include <memory>
+
+#include "api/parse.h"
+#include "renderer/error.h"
+#include "renderer/image_io.h"
+#include "renderer/renderer.h"
+#include "server/protocol.h"
+
+namespace glint {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+std::int64_t unix_ms_now() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(
+             std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
+
+// The HTTP process validated the scene against its (narrower) limits before
+// sending it; here it is only re-read, so only GL's own limits apply.
+Limits trusted_limits(const Renderer& renderer) {
+  Limits limits = renderer.gl_limits();
+  limits.max_pixels = std::int64_t{limits.max_width} * limits.max_height;
+  limits.max_triangles = std::numeric_limits<std::int64_t>::max();
+  return limits;
+}
+
+protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
+                                    const protocol::RenderRequest& request) {
+  protocol::RenderResponse response;
+  response.id = request.id;
+  if (request.deadline_unix_ms != 0 && unix_ms_now() > request.deadline_unix_ms) {
+    response.status = protocol::RenderStatus::too_late;
+    return response;
+  }
+  ParseResult parsed = parse_scene_text(request.scene_text, limits);
+  if (!parsed.ok()) {
+    response.status = protocol::RenderStatus::invalid_scene;
+    response.error = to_string(parsed.problems.front());
+    return response;
+  }
+  try {
+    RenderStats stats;
+    Image image = renderer.render(*parsed.scene, &stats);
+    Clock::time_point encode_start = Clock::now();
+    response.image = encode_image(image, EncodeOptions{request.png_compression});
+    response.encode_ms = ms_since(encode_start);
+    response.triangles = stats.triangles;
+    response.render_ms = stats.timings.render_ms;
+    response.readback_ms = stats.timings.readback_ms;
+  } catch (const std::exception& error) {
+    response = {};
+    response.id = request.id;
+    response.status = protocol::RenderStatus::render_failed;
+    response.error = error.what();
+  }
+  return response;
+}
+
+}  // namespace
+
+int run_worker_command(int /*argc*/, char** /*argv*/) {
+  // The HTTP process drains and then closes our socket on SIGINT/SIGTERM;
+  // a Ctrl-C delivered to the whole process group must not cut a render short.
+  std::signal(SIGINT, SIG_IGN);
+  std::signal(SIGTERM, SIG_IGN);
+  std::signal(SIGPIPE, SIG_IGN);
+  prctl(PR_SET_PDEATHSIG, SIGKILL);  // never outlive a killed server
+  // Whatever else the server had open (its listening socket, client
+  // connections, other workers' sockets) is not ours to hold open.
+  close_range(kWorkerFd + 1, ~0U, 0);
+
+  protocol::Hello hello;
+  hello.pid = getpid();
+  std::unique_ptr<Renderer> renderer;
+  try {
+    renderer = std::make_unique<Renderer>();
+    hello.ok = true;
+    hello.gl = renderer->info();
+    hello.gl_limits = renderer->gl_limits();
+  } catch (const std::exception& error) {
+    hello.error = error.what();
+  }
+  if (!protocol::write_frame(kWorkerFd, protocol::encode(hello)) || !hello.ok) {
+    std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid),
+                 hello.ok ? "lost the server" : hello.error.c_str());
+    return 1;
+  }
+  const Limits limits = trusted_limits(*renderer);
+  try {
+    while (std::optional<protocol::Frame> frame = protocol::read_frame(kWorkerFd)) {
+      protocol::RenderRequest request = protocol::decode_render_request(frame->payload);
+      if (!protocol::write_frame(kWorkerFd, protocol::encode(render_one(*renderer, limits, request)))) break;
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid), error.what());
+    return 1;
+  }
+  return 0;  // the server closed its end: a normal shutdown
+}
+
+}  // namespace glint

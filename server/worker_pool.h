@@ -1,0 +1,93 @@
+// The render workers: N `glint worker` processes, each fed by one slot thread
+// here, all pulling from one bounded queue. A worker that crashes, or overruns
+// a request's deadline, is killed and replaced; only its own request fails.
+#pragma once
+
+#include <sys/types.h>
+
+#include <atomic>
+#include <chrono>
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/protocol.h"
+
+namespace glint {
+
+using Clock = std::chrono::steady_clock;
+
+struct RenderOutcome {
+  enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down };
+  Status status = Status::ok;
+  std::string error;
+  double queue_ms = 0, render_ms = 0, readback_ms = 0, encode_ms = 0;
+  std::int64_t triangles = 0;
+  std::vector<std::uint8_t> image;
+};
+
+struct WorkerStatus {
+  pid_t pid = 0;  // 0 while (re)starting
+  bool ready = false;
+  bool busy = false;
+  std::uint64_t renders = 0;
+};
+
+struct WorkerPoolOptions {
+  int workers = 1;
+  std::size_t queue_capacity = 64;  // requests waiting for a worker
+  std::string executable = "/proc/self/exe";
+  std::vector<std::string> arguments{"glint", "worker"};  // argv[0] included
+  // (posix_spawn runs `executable` with exactly these as argv)
+};
+
+class WorkerPool {
+ public:
+  explicit WorkerPool(WorkerPoolOptions options);
+  ~WorkerPool();  // shutdown()
+  WorkerPool(const WorkerPool&) = delete;
+  WorkerPool& operator=(const WorkerPool&) = delete;
+
+  // Blocks until the scene is rendered or has failed; never throws.
+  RenderOutcome render(std::string scene_text, int png_compression, Clock::time_point deadline);
+
+  bool ready() const;  // every worker has said hello
+  std::optional<protocol::Hello> hello() const;  // the latest successful hello
+  std::vector<WorkerStatus> workers() const;
+  std::size_t queue_depth() const;
+  std::size_t queue_capacity() const { return options_.queue_capacity; }
+  int in_flight() const;            // requests a worker is rendering now
+  std::uint64_t restarts() const;   // workers replaced after a crash or overrun
+
+  // Fails what is still queued, lets running renders finish, closes the
+  // workers' sockets (they exit on EOF) and reaps them.
+  void shutdown();
+
+ private:
+  struct Job;
+  struct Slot;
+  void run_slot(Slot& slot);
+  bool start_worker(Slot& slot);
+  void stop_worker(Slot& slot, bool kill_it);
+  std::shared_ptr<Job> next_job(Slot& slot);
+  void serve_job(Slot& slot, const std::shared_ptr<Job>& job);
+  void finish(Job& job, RenderOutcome outcome);
+
+  WorkerPoolOptions options_;
+  mutable std::mutex mutex_;
+  std::condition_variable queue_changed_;
+  std::deque<std::shared_ptr<Job>> queue_;
+  std::vector<std::unique_ptr<Slot>> slots_;
+  std::optional<protocol::Hello> hello_;
+  std::uint64_t restarts_ = 0;
+  std::atomic<std::uint64_t> next_id_{1};
+  bool stopping_ = false;
+};
+
+}  // namespace glint
