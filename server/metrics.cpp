@@ -72,28 +72,35 @@ std::string Metrics::prometheus_text(const GaugeSnapshot& gauges) const {
     histogram->write(out, name);
   }
 
-  header(out, "glint_render_queue_depth", "gauge", "Render requests waiting for a worker.");
-  sample(out, "glint_render_queue_depth", static_cast<double>(gauges.queue_depth));
-  header(out, "glint_render_queue_capacity", "gauge", "Places in the render queue (--queue).");
-  sample(out, "glint_render_queue_capacity", static_cast<double>(gauges.queue_capacity));
-  header(out, "glint_renders_in_flight", "gauge", "Renders a worker is working on now.");
-  sample(out, "glint_renders_in_flight", gauges.renders_in_flight);
-  header(out, "glint_workers", "gauge", "Render worker processes configured (--workers).");
-  sample(out, "glint_workers", gauges.workers);
-  header(out, "glint_workers_ready", "gauge", "Render workers up and ready.");
-  sample(out, "glint_workers_ready", gauges.workers_ready);
-  header(out, "glint_worker_restarts_total", "counter", "Workers replaced after a crash or a deadline overrun.");
-  sample(out, "glint_worker_restarts_total", static_cast<double>(gauges.worker_restarts));
-  header(out, "glint_cache_hits_total", "counter", "Images answered from the cache.");
-  sample(out, "glint_cache_hits_total", static_cast<double>(gauges.cache_hits));
-  header(out, "glint_cache_misses_total", "counter", "Image requests the cache could not answer.");
-  sample(out, "glint_cache_misses_total", static_cast<double>(gauges.cache_misses));
-  header(out, "glint_cache_bytes", "gauge", "Bytes of encoded images in the cache.");
-  sample(out, "glint_cache_bytes", static_cast<double>(gauges.cache_bytes));
-  header(out, "glint_cache_entries", "gauge", "Images in the cache.");
-  sample(out, "glint_cache_entries", static_cast<double>(gauges.cache_entries));
-  header(out, "glint_cache_max_bytes", "gauge", "The cache's budget (--cache-bytes).");
-  sample(out, "glint_cache_max_bytes", static_cast<double>(gauges.cache_max_bytes));
+  const struct {
+    const char* name;
+    const char* type;
+    const char* help;
+    double value;
+  } kScalars[] = {
+      {"glint_render_queue_depth", "gauge", "Render requests waiting for a worker.",
+       static_cast<double>(gauges.queue_depth)},
+      {"glint_render_queue_capacity", "gauge", "Places in the render queue (--queue).",
+       static_cast<double>(gauges.queue_capacity)},
+      {"glint_renders_in_flight", "gauge", "Renders a worker is working on now.",
+       static_cast<double>(gauges.renders_in_flight)},
+      {"glint_workers", "gauge", "Render worker processes configured (--workers).",
+       static_cast<double>(gauges.workers)},
+      {"glint_workers_ready", "gauge", "Render workers up and ready.", static_cast<double>(gauges.workers_ready)},
+      {"glint_worker_restarts_total", "counter", "Workers replaced after a crash or a deadline overrun.",
+       static_cast<double>(gauges.worker_restarts)},
+      {"glint_cache_hits_total", "counter", "Images answered from the cache.", static_cast<double>(gauges.cache_hits)},
+      {"glint_cache_misses_total", "counter", "Image requests the cache could not answer.",
+       static_cast<double>(gauges.cache_misses)},
+      {"glint_cache_bytes", "gauge", "Bytes of encoded images in the cache.", static_cast<double>(gauges.cache_bytes)},
+      {"glint_cache_entries", "gauge", "Images in the cache.", static_cast<double>(gauges.cache_entries)},
+      {"glint_cache_max_bytes", "gauge", "The cache's budget (--cache-bytes).",
+       static_cast<double>(gauges.cache_max_bytes)},
+  };
+  for (const auto& scalar : kScalars) {
+    header(out, scalar.name, scalar.type, scalar.help);
+    sample(out, scalar.name, scalar.value);
+  }
   return out;
 }
 

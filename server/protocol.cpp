@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 
 #include "renderer/error.h"
@@ -11,25 +12,33 @@
 namespace glint::protocol {
 namespace {
 
+// Each message's fields are listed once, in visit(), and read or written by
+// the same list, so the two directions cannot disagree.
 class Writer {
  public:
-  explicit Writer(MessageType type) { u8(static_cast<std::uint8_t>(type)); }
-  void u8(std::uint8_t value) { out_.push_back(static_cast<char>(value)); }
-  void u32(std::uint32_t value) { little_endian(value, 4); }
-  void i64(std::int64_t value) { little_endian(static_cast<std::uint64_t>(value), 8); }
-  void u64(std::uint64_t value) { little_endian(value, 8); }
-  void f64(double value) {
+  explicit Writer(MessageType type) { little_endian(static_cast<std::uint8_t>(type), 1); }
+  void field(bool value) { little_endian(value ? 1 : 0, 1); }
+  void field(int value) { little_endian(static_cast<std::uint64_t>(std::int64_t{value}), 8); }
+  void field(std::int64_t value) { little_endian(static_cast<std::uint64_t>(value), 8); }
+  void field(std::uint64_t value) { little_endian(value, 8); }
+  void field(double value) {
     std::uint64_t bits;
     std::memcpy(&bits, &value, sizeof bits);
-    u64(bits);
+    little_endian(bits, 8);
   }
-  void bytes(std::string_view value) {
-    u32(static_cast<std::uint32_t>(value.size()));
-    out_.append(value);
+  void field(RenderStatus value) { little_endian(static_cast<std::uint8_t>(value), 1); }
+  void field(const std::string& value) { bytes(value); }
+  void field(const std::vector<std::uint8_t>& value) {
+    bytes(std::string_view(reinterpret_cast<const char*>(value.data()), value.size()));
   }
   std::string take() { return std::move(out_); }
 
  private:
+  void bytes(std::string_view value) {
+    if (value.size() > kMaxFrameBytes) throw Error("protocol: field too large");
+    little_endian(value.size(), 4);
+    out_.append(value);
+  }
   void little_endian(std::uint64_t value, int count) {
     for (int i = 0; i < count; ++i) out_.push_back(static_cast<char>((value >> (8 * i)) & 0xff));
   }
@@ -39,23 +48,35 @@ class Writer {
 class Reader {
  public:
   explicit Reader(std::string_view in) : in_(in) {}
-  std::uint8_t u8() { return static_cast<std::uint8_t>(take(1)[0]); }
-  std::uint32_t u32() { return static_cast<std::uint32_t>(little_endian(4)); }
-  std::int64_t i64() { return static_cast<std::int64_t>(little_endian(8)); }
-  std::uint64_t u64() { return little_endian(8); }
-  double f64() {
-    std::uint64_t bits = u64();
-    double value;
-    std::memcpy(&value, &bits, sizeof value);
-    return value;
+  void field(bool& value) { value = little_endian(1) != 0; }
+  void field(int& value) {
+    auto wide = static_cast<std::int64_t>(little_endian(8));
+    if (wide < INT32_MIN || wide > INT32_MAX) throw Error("protocol: integer out of range");
+    value = static_cast<int>(wide);
   }
-  std::string_view bytes() { return take(u32()); }
-  std::string string() { return std::string(bytes()); }
+  void field(std::int64_t& value) { value = static_cast<std::int64_t>(little_endian(8)); }
+  void field(std::uint64_t& value) { value = little_endian(8); }
+  void field(double& value) {
+    std::uint64_t bits = little_endian(8);
+    std::memcpy(&value, &bits, sizeof value);
+  }
+  void field(RenderStatus& value) {
+    std::uint64_t raw = little_endian(1);
+    if (raw > static_cast<std::uint8_t>(RenderStatus::too_late)) throw Error("protocol: unknown render status");
+    value = static_cast<RenderStatus>(raw);
+  }
+  void field(std::string& value) { value = std::string(bytes()); }
+  void field(std::vector<std::uint8_t>& value) {
+    std::string_view data = bytes();
+    value.assign(data.begin(), data.end());
+  }
+  std::uint8_t type() { return static_cast<std::uint8_t>(little_endian(1)); }
   void finish() const {
     if (!in_.empty()) throw Error("protocol: " + std::to_string(in_.size()) + " trailing bytes");
   }
 
  private:
+  std::string_view bytes() { return take(static_cast<std::size_t>(little_endian(4))); }
   std::string_view take(std::size_t count) {
     if (count > in_.size()) throw Error("protocol: truncated message");
     std::string_view part = in_.substr(0, count);
@@ -71,10 +92,61 @@ class Reader {
   std::string_view in_;
 };
 
-Reader open(std::string_view payload, MessageType expected) {
-  Reader reader(payload);
-  if (reader.u8() != static_cast<std::uint8_t>(expected)) throw Error("protocol: unexpected message type");
-  return reader;
+// Hello may be const (writing) or not (reading); likewise below.
+template <class Io, class Message>
+void visit_hello(Io& io, Message& m) {
+  io.field(m.pid);
+  io.field(m.ok);
+  io.field(m.error);
+  for (auto* text : {&m.gl.egl_platform, &m.gl.egl_vendor, &m.gl.egl_version, &m.gl.gl_vendor, &m.gl.gl_renderer,
+                     &m.gl.gl_version, &m.gl.glsl_version})
+    io.field(*text);
+  io.field(m.gl.max_samples);
+  io.field(m.gl.max_renderbuffer_size);
+  io.field(m.gl.max_viewport_dims[0]);
+  io.field(m.gl.max_viewport_dims[1]);
+  io.field(m.gl_limits.max_width);
+  io.field(m.gl_limits.max_height);
+  io.field(m.gl_limits.max_pixels);
+  io.field(m.gl_limits.max_samples);
+  io.field(m.gl_limits.max_triangles);
+}
+
+template <class Io, class Message>
+void visit_render_request(Io& io, Message& m) {
+  io.field(m.id);
+  io.field(m.scene_text);
+  io.field(m.png_compression);
+  io.field(m.deadline_unix_ms);
+}
+
+template <class Io, class Message>
+void visit_render_response(Io& io, Message& m) {
+  io.field(m.id);
+  io.field(m.status);
+  io.field(m.error);
+  io.field(m.triangles);
+  io.field(m.render_ms);
+  io.field(m.readback_ms);
+  io.field(m.encode_ms);
+  io.field(m.image);
+}
+
+template <class Message, class Visit>
+std::string write_message(MessageType type, const Message& message, Visit visit) {
+  Writer out(type);
+  visit(out, message);
+  return out.take();
+}
+
+template <class Message, class Visit>
+Message read_message(std::string_view payload, MessageType type, Visit visit) {
+  Reader in(payload);
+  if (in.type() != static_cast<std::uint8_t>(type)) throw Error("protocol: unexpected message type");
+  Message message;
+  visit(in, message);
+  in.finish();
+  return message;
 }
 
 bool write_all(int fd, const char* data, std::size_t size) {
@@ -104,100 +176,25 @@ std::size_t read_all(int fd, char* data, std::size_t size) {
 }  // namespace
 
 std::string encode(const Hello& message) {
-  Writer out(MessageType::hello);
-  out.i64(message.pid);
-  out.u8(message.ok ? 1 : 0);
-  out.bytes(message.error);
-  const GlInfo& gl = message.gl;
-  for (const std::string* text : {&gl.egl_platform, &gl.egl_vendor, &gl.egl_version, &gl.gl_vendor,
-                                  &gl.gl_renderer, &gl.gl_version, &gl.glsl_version})
-    out.bytes(*text);
-  out.i64(gl.max_samples);
-  out.i64(gl.max_renderbuffer_size);
-  out.i64(gl.max_viewport_dims[0]);
-  out.i64(gl.max_viewport_dims[1]);
-  const Limits& limits = message.gl_limits;
-  out.i64(limits.max_width);
-  out.i64(limits.max_height);
-  out.i64(limits.max_pixels);
-  out.i64(limits.max_samples);
-  out.i64(limits.max_triangles);
-  return out.take();
+  return write_message(MessageType::hello, message, [](auto& io, auto& m) { visit_hello(io, m); });
 }
-
-Hello decode_hello(std::string_view payload) {
-  Reader in = open(payload, MessageType::hello);
-  Hello message;
-  message.pid = in.i64();
-  message.ok = in.u8() != 0;
-  message.error = in.string();
-  GlInfo& gl = message.gl;
-  for (std::string* text : {&gl.egl_platform, &gl.egl_vendor, &gl.egl_version, &gl.gl_vendor,
-                            &gl.gl_renderer, &gl.gl_version, &gl.glsl_version})
-    *text = in.string();
-  gl.max_samples = static_cast<int>(in.i64());
-  gl.max_renderbuffer_size = static_cast<int>(in.i64());
-  gl.max_viewport_dims[0] = static_cast<int>(in.i64());
-  gl.max_viewport_dims[1] = static_cast<int>(in.i64());
-  Limits& limits = message.gl_limits;
-  limits.max_width = static_cast<int>(in.i64());
-  limits.max_height = static_cast<int>(in.i64());
-  limits.max_pixels = in.i64();
-  limits.max_samples = static_cast<int>(in.i64());
-  limits.max_triangles = in.i64();
-  in.finish();
-  return message;
-}
-
 std::string encode(const RenderRequest& message) {
-  Writer out(MessageType::render_request);
-  out.u64(message.id);
-  out.bytes(message.scene_text);
-  out.i64(message.png_compression);
-  out.i64(message.deadline_unix_ms);
-  return out.take();
+  return write_message(MessageType::render_request, message, [](auto& io, auto& m) { visit_render_request(io, m); });
 }
-
-RenderRequest decode_render_request(std::string_view payload) {
-  Reader in = open(payload, MessageType::render_request);
-  RenderRequest message;
-  message.id = in.u64();
-  message.scene_text = in.string();
-  message.png_compression = static_cast<int>(in.i64());
-  message.deadline_unix_ms = in.i64();
-  in.finish();
-  return message;
-}
-
 std::string encode(const RenderResponse& message) {
-  Writer out(MessageType::render_response);
-  out.u64(message.id);
-  out.u8(static_cast<std::uint8_t>(message.status));
-  out.bytes(message.error);
-  out.i64(message.triangles);
-  out.f64(message.render_ms);
-  out.f64(message.readback_ms);
-  out.f64(message.encode_ms);
-  out.bytes(std::string_view(reinterpret_cast<const char*>(message.image.data()), message.image.size()));
-  return out.take();
+  return write_message(MessageType::render_response, message,
+                       [](auto& io, auto& m) { visit_render_response(io, m); });
 }
-
+Hello decode_hello(std::string_view payload) {
+  return read_message<Hello>(payload, MessageType::hello, [](auto& io, auto& m) { visit_hello(io, m); });
+}
+RenderRequest decode_render_request(std::string_view payload) {
+  return read_message<RenderRequest>(payload, MessageType::render_request,
+                                     [](auto& io, auto& m) { visit_render_request(io, m); });
+}
 RenderResponse decode_render_response(std::string_view payload) {
-  Reader in = open(payload, MessageType::render_response);
-  RenderResponse message;
-  message.id = in.u64();
-  std::uint8_t status = in.u8();
-  if (status > static_cast<std::uint8_t>(RenderStatus::too_late)) throw Error("protocol: unknown render status");
-  message.status = static_cast<RenderStatus>(status);
-  message.error = in.string();
-  message.triangles = in.i64();
-  message.render_ms = in.f64();
-  message.readback_ms = in.f64();
-  message.encode_ms = in.f64();
-  std::string_view image = in.bytes();
-  message.image.assign(image.begin(), image.end());
-  in.finish();
-  return message;
+  return read_message<RenderResponse>(payload, MessageType::render_response,
+                                      [](auto& io, auto& m) { visit_render_response(io, m); });
 }
 
 bool write_frame(int fd, std::string_view encoded) {
