@@ -62,6 +62,12 @@ json value_schema(const FieldSpec& spec, const Limits& limits) {
   return schema;
 }
 
+// Mesh arrays have no default value: absent means "none" (required, or computed).
+bool has_default(const FieldSpec& spec) {
+  return !spec.custom && spec.type != ValueType::number_array &&
+         spec.type != ValueType::index_array;
+}
+
 void annotate(json& schema, const FieldSpec& spec) {
   if (!spec.description.empty()) schema["description"] = spec.description;
   if (!spec.gl_name.empty()) schema["x-glName"] = spec.gl_name;
@@ -74,7 +80,7 @@ json object_schema(std::span<const Field<T>> fields, const T& defaults, const Li
   json properties = json::object();
   for (const Field<T>& field : fields) {
     json schema = field.spec.custom ? custom(field.spec) : value_schema(field.spec, limits);
-    if (!field.spec.custom) schema["default"] = detail::member_json(field, defaults);
+    if (has_default(field.spec)) schema["default"] = detail::member_json(field, defaults);
     annotate(schema, field.spec);
     properties[std::string(field.spec.name)] = schema;
   }
@@ -170,8 +176,8 @@ class TableWriter {
       const FieldSpec& spec = field.spec;
       if (spec.custom && spec.type != ValueType::color && spec.name != "shape") continue;
       json row = row_for(prefix + std::string(spec.name), spec);
-      if (!spec.custom) row["default"] = detail::member_json(field, defaults);
-      if (others != nullptr && !spec.custom &&
+      if (has_default(spec)) row["default"] = detail::member_json(field, defaults);
+      if (others != nullptr && has_default(spec) &&
           detail::member_json(field, *others) != row["default"])
         row["defaultOthers"] = detail::member_json(field, *others);
       if (shape_type != nullptr) row["shapeType"] = shape_type;
