@@ -18,3 +18,16 @@ endfunction()
 glint_test_folder(api_tests api glint_api)
 glint_test_folder(renderer_tests renderer glint_renderer OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO)
 glint_test_folder(server_tests server glint_server PkgConfig::HTTPLIB)
+
+# tests/renderer/shapes_reference_test.cpp: tessellate() checked against the
+# real freeglut and GLU (Debian: libglut-dev / freeglut3-dev, libglu1-mesa-dev).
+# Without them the file compiles to nothing.
+find_library(GLINT_GLUT_LIBRARY glut)
+find_library(GLINT_GLU_LIBRARY GLU)
+find_path(GLINT_GLUT_INCLUDE GL/freeglut.h)
+if(TARGET renderer_tests AND GLINT_GLUT_LIBRARY AND GLINT_GLU_LIBRARY AND GLINT_GLUT_INCLUDE)
+  target_link_libraries(renderer_tests PRIVATE ${GLINT_GLUT_LIBRARY} ${GLINT_GLU_LIBRARY})
+  target_compile_definitions(renderer_tests PRIVATE GLINT_HAVE_GLUT_GLU=1)
+else()
+  message(STATUS "freeglut or GLU not found: shapes_reference_test compiles to nothing")
+endif()
