@@ -68,12 +68,10 @@ void MeshBuilder::quad_strip(std::span<const std::uint32_t> strip) {
 namespace {
 
 // TW's twDrawUnitSquare as SCENE-V1.md defines it: vertex (i,j) at
-// (i/n, j/m, 0), normal +z; quad (i,j) is the triangles v00 v10 v11 and
-// v00 v11 v01. The second is emitted as (v01, v00, v11), the same triangle
-// with the same (CCW) winding, so that both halves of a quad are provoked by
-// v11: exactly the triangles Mesa cuts from a GL_QUAD_STRIP that climbs a
-// column of quads with the vertex pairs (v(i,j), v(i+1,j)) (see quad_strip
-// above), i.e. one flat colour per quad, lit at its last vertex v11.
+// (i/n, j/m, 0), normal +z; quad (i,j) is the triangles (v00, v10, v11) and
+// (v00, v11, v01), in that vertex order: the contract fixes it, so flat
+// shading lights the first half at v11 and the second at v01 (GL's
+// last-vertex rule for independent triangles).
 void unit_square(const Shape& shape, MeshBuilder& out) {
   const int n = shape.subdivisions[0];
   const int m = shape.subdivisions[1];
@@ -89,7 +87,7 @@ void unit_square(const Shape& shape, MeshBuilder& out) {
   for (int j = 0; j < m; ++j) {
     for (int i = 0; i < n; ++i) {
       out.triangle(at(i, j), at(i + 1, j), at(i + 1, j + 1));
-      out.triangle(at(i, j + 1), at(i, j), at(i + 1, j + 1));
+      out.triangle(at(i, j), at(i + 1, j + 1), at(i, j + 1));
     }
   }
 }

@@ -470,7 +470,7 @@ TEST(ShapeAnalyticTest, PlatonicSolidsHaveFreeglutsRadiiAndOneNormalPerFace) {
   }
 }
 
-TEST(ShapeAnalyticTest, SquareGridAndEveryTrianglesProvokingVertexIsV11) {
+TEST(ShapeAnalyticTest, SquareGridAndTrianglesInTheContractsOrder) {
   Shape s = default_shape(ShapeKind::square);
   s.subdivisions = {4, 3};
   const MeshData mesh = tessellate(s);
@@ -481,15 +481,15 @@ TEST(ShapeAnalyticTest, SquareGridAndEveryTrianglesProvokingVertexIsV11) {
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
     const Vec a = position(mesh, mesh.indices[t]), b = position(mesh, mesh.indices[t + 1]);
     const Vec last = position(mesh, mesh.indices[t + 2]);
-    // v11 is the quad's corner with the largest i and j.
-    EXPECT_GE(last[0], std::max(a[0], b[0]));
-    EXPECT_GE(last[1], std::max(a[1], b[1]));
     EXPECT_GT(cross(sub(b, a), sub(last, a))[2], 0.0);  // CCW
   }
-  // Quad (0,0) exactly as SCENE-V1.md names it: (v00, v10, v11), (v00, v11, v01)
-  // with the second started at v01 so that v11 comes last.
+  // Quad (i,j) exactly as SCENE-V1.md names it: (v00, v10, v11), (v00, v11, v01),
+  // so the provoking (last) vertices are v11 and v01. Quad (0,0), then quad (3,2).
   EXPECT_EQ(std::vector<std::uint32_t>(mesh.indices.begin(), mesh.indices.begin() + 6),
-            (std::vector<std::uint32_t>{0, 1, 6, 5, 0, 6}));
+            (std::vector<std::uint32_t>{0, 1, 6, 0, 6, 5}));
+  const std::size_t q = (2 * 4 + 3) * 6;
+  EXPECT_EQ(std::vector<std::uint32_t>(mesh.indices.begin() + q, mesh.indices.begin() + q + 6),
+            (std::vector<std::uint32_t>{13, 14, 19, 13, 19, 18}));
 }
 
 // --- The user's mesh ---
