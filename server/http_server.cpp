@@ -161,6 +161,8 @@ void HttpServer::install_hooks() {
   // problem+json; ours already are.
   server_.set_error_handler(httplib::Server::HandlerWithResponse(
       [](const httplib::Request&, httplib::Response& res) {
+        RequestContext& context = current_request();
+        if (context.id.empty()) context.id = new_request_id();  // cpp-httplib answered before routing
         if (res.get_header_value("Content-Type") == kProblemMime) return HandlerResponse::Unhandled;
         send_problem(res, problem_for_status(res.status));
         return HandlerResponse::Handled;
@@ -179,8 +181,12 @@ void HttpServer::install_hooks() {
     send_problem(res, problem_for_status(500));
   });
 
-  server_.set_post_routing_handler([](const httplib::Request&, httplib::Response& res) {
+  // The last hook before the response is written: counted here (not in the
+  // logger, which runs after the write) so a client that reads /metrics
+  // right after its response sees it counted.
+  server_.set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     RequestContext& context = current_request();
+    service_.metrics.count_request(context.route, req.method.empty() ? "-" : req.method, res.status);
     if (context.id.empty()) context.id = new_request_id();  // cpp-httplib answered before routing
     res.set_header("X-Request-Id", context.id);
     res.set_header("Server-Timing", server_timing(context));
@@ -188,10 +194,10 @@ void HttpServer::install_hooks() {
 
   server_.set_logger([this](const httplib::Request& req, const httplib::Response& res) {
     RequestContext& context = current_request();
-    service_.metrics.count_request(context.route, req.method.empty() ? "-" : req.method, res.status);
     double total_s = std::chrono::duration<double>(Clock::now() - context.start).count();
     service_.metrics.request.observe(total_s);
     write_access_log(service_.options.log_format, req, res, context, total_s * 1000);
+    if (context.close_connection) end_connection(req);
     if (context.active) service_.metrics.http_finished();
     context = RequestContext{};
   });

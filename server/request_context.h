@@ -21,6 +21,7 @@ struct RequestContext {
   std::string route = "other";  // the metrics label: a route template, "static" or "other"
   double parse_ms = 0, queue_ms = 0, render_ms = 0, readback_ms = 0, encode_ms = 0;
   std::string cache;  // "hit", "miss", or "" when no image was asked for
+  bool close_connection = false;  // a body was left unread: see close_after()
 };
 
 RequestContext& current_request();
@@ -28,8 +29,16 @@ RequestContext& current_request();
 // Writes the problem as the response: status, body, Retry-After.
 void send_problem(httplib::Response& res, ProblemDetails problem);
 
-// Asks the client to close the connection after this response (used when a
-// request body is left unread on the socket).
+// Closes the connection after this response, for when a request body is
+// left unread on the socket (too large, wrong type, wrong route): the rest of
+// it must not be parsed as further requests. Sends "Connection: close"; the
+// logger then calls end_connection().
 void close_after(httplib::Response& res);
+
+// Shuts down the writing side of the request's connection once its response
+// has been written. cpp-httplib 0.11.4 keeps a connection alive whatever the
+// response says (only the request's Connection header counts) and gives
+// handlers no socket, so the socket is found by its addresses.
+void end_connection(const httplib::Request& req);
 
 }  // namespace glint
