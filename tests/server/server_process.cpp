@@ -163,6 +163,21 @@ std::string read_file(const std::string& path) {
   return content.str();
 }
 
+std::string url_encode(const std::string& text) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string out;
+  for (unsigned char c : text) {
+    if (std::isalnum(c) || c == '-' || c == '_' || c == '.' || c == '~') {
+      out += static_cast<char>(c);
+    } else {
+      out += '%';
+      out += kDigits[c >> 4];
+      out += kDigits[c & 15];
+    }
+  }
+  return out;
+}
+
 std::optional<double> metrics_value(httplib::Client& client, const std::string& series) {
   auto res = client.Get("/metrics");
   if (!res || res->status != 200) return std::nullopt;

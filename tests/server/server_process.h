@@ -52,6 +52,7 @@ struct RunResult {
 RunResult run_program(const std::vector<std::string>& argv, std::chrono::milliseconds timeout);
 
 std::string read_file(const std::string& path);
+std::string url_encode(const std::string& text);  // every byte but unreserved ones as %XX
 // The value of one /metrics series, e.g. "glint_cache_hits_total" or
 // "glint_http_requests_total{route=\"/healthz\",method=\"GET\",status=\"200\"}".
 std::optional<double> metrics_value(httplib::Client& client, const std::string& series);

@@ -1,0 +1,242 @@
+// Rendering over HTTP against the real server: every preset byte-identical
+// to `glint render`, GET and POST alike, ETag and 304, the cache path,
+// Server-Timing, many concurrent clients, /v1/info and the OpenAPI document.
+#include <unistd.h>
+
+#include <atomic>
+#include <random>
+#include <thread>
+
+#include "api/limits.h"
+#include "api/parse.h"
+#include "api/schema.h"
+#include "http_expect.h"
+#include "server_process.h"
+
+namespace glint::test {
+namespace {
+
+const std::string kSmallScene =
+    R"({"width": 96, "height": 64, "objects": [{"shape": "sphere", "material": {"color": [0.8, 0.3, 0.2], "specular": 1, "shininess": 40}}]})";
+
+// A scene no other test asks for, so it cannot come from the cache.
+std::string unique_scene(int size = 64) {
+  static std::atomic<int> counter{0};
+  double gray = (++counter % 1000) / 1000.0 + static_cast<double>(::getpid() % 997) / 1e7;
+  return R"({"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) +
+         R"(, "background": )" + std::to_string(gray) + R"(, "objects": [{"shape": "torus"}]})";
+}
+
+bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
+
+class HttpRender : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    server_ = new ServerProcess({"--workers", "2"});
+    ASSERT_TRUE(server_->wait_ready()) << server_->stderr_text();
+  }
+  static void TearDownTestSuite() { delete server_; }
+  static httplib::Result post(httplib::Client& client, const std::string& scene, httplib::Headers headers = {}) {
+    return client.Post("/v1/render", headers, scene, "application/json");
+  }
+  static inline ServerProcess* server_ = nullptr;
+};
+
+TEST_F(HttpRender, EveryPresetIsByteIdenticalToTheCli) {
+  auto client = server_->client();
+  auto list = client.Get("/v1/presets");
+  ASSERT_TRUE(list);
+  ASSERT_EQ(list->status, 200);
+  nlohmann::json presets = nlohmann::json::parse(list->body);
+  ASSERT_GE(presets.size(), 5u);
+  for (const auto& preset : presets) {
+    std::string name = preset["name"];
+    SCOPED_TRACE(name);
+    EXPECT_FALSE(preset.value("title", "").empty());
+    EXPECT_FALSE(preset.value("description", "").empty());
+    auto scene = client.Get(("/v1/presets/" + name).c_str());
+    ASSERT_TRUE(scene);
+    ASSERT_EQ(scene->status, 200);
+    auto image = post(client, scene->body);
+    ASSERT_TRUE(image);
+    ASSERT_EQ(image->status, 200) << image->body;
+    EXPECT_EQ(image->get_header_value("Content-Type"), "image/png");
+    std::string cli_output = "/tmp/glint-cli-" + std::to_string(::getpid()) + "-" + name + ".png";
+    RunResult cli = run_program({kGlintBinary, "render", "--preset", name, "-o", cli_output}, std::chrono::seconds(120));
+    ASSERT_EQ(cli.exit_code, 0) << cli.stderr_text;
+    EXPECT_TRUE(read_file(cli_output) == image->body) << "server and CLI bytes differ";
+    ::unlink(cli_output.c_str());
+  }
+}
+
+TEST_F(HttpRender, GetWithSceneQueryEqualsPost) {
+  auto client = server_->client();
+  auto posted = post(client, kSmallScene);
+  auto got = client.Get(("/v1/render?scene=" + url_encode(kSmallScene)).c_str());
+  ASSERT_TRUE(posted && got);
+  ASSERT_EQ(got->status, 200) << got->body;
+  EXPECT_TRUE(is_png(got->body));
+  EXPECT_TRUE(got->body == posted->body);
+  EXPECT_EQ(got->get_header_value("ETag"), posted->get_header_value("ETag"));
+}
+
+TEST_F(HttpRender, EquivalentScenesShareAStrongEtag) {
+  auto client = server_->client();
+  auto bare = post(client, R"({"width": 32, "height": 32})");
+  auto spelled_out = post(client, R"({"height": 32, "width": 32, "samples": 1, "format": "png", "background": [0, 0, 0]})");
+  auto other = post(client, R"({"width": 32, "height": 33})");
+  ASSERT_TRUE(bare && spelled_out && other);
+  std::string tag = bare->get_header_value("ETag");
+  EXPECT_EQ(tag.size(), 34u);
+  EXPECT_EQ(tag.front(), '"');
+  EXPECT_NE(tag.substr(0, 2), "W/");
+  EXPECT_EQ(spelled_out->get_header_value("ETag"), tag);
+  EXPECT_NE(other->get_header_value("ETag"), tag);
+}
+
+TEST_F(HttpRender, IfNoneMatchGives304) {
+  auto client = server_->client();
+  auto first = post(client, kSmallScene);
+  ASSERT_TRUE(first);
+  std::string tag = first->get_header_value("ETag");
+  for (std::string header : {tag, "W/" + tag, "\"nope\", " + tag, std::string("*")}) {
+    auto again = post(client, kSmallScene, {{"If-None-Match", header}});
+    ASSERT_TRUE(again);
+    EXPECT_EQ(again->status, 304) << header;
+    EXPECT_TRUE(again->body.empty());
+    EXPECT_EQ(again->get_header_value("ETag"), tag);
+    EXPECT_TRUE(again->has_header("Server-Timing"));
+    EXPECT_TRUE(again->has_header("X-Request-Id"));
+  }
+  auto changed = post(client, kSmallScene, {{"If-None-Match", "\"0000\""}});
+  ASSERT_TRUE(changed);
+  EXPECT_EQ(changed->status, 200);
+  auto via_get = client.Get(("/v1/render?scene=" + url_encode(kSmallScene)).c_str(),
+                            {{"If-None-Match", tag}});
+  ASSERT_TRUE(via_get);
+  EXPECT_EQ(via_get->status, 304);
+}
+
+TEST_F(HttpRender, MissRendersAndTimesEveryStepThenTheCacheAnswers) {
+  auto client = server_->client();
+  std::string scene = unique_scene();
+  double hits = metrics_value(client, "glint_cache_hits_total").value_or(-1);
+  double misses = metrics_value(client, "glint_cache_misses_total").value_or(-1);
+
+  auto miss = post(client, scene);
+  ASSERT_TRUE(miss);
+  ASSERT_EQ(miss->status, 200) << miss->body;
+  auto timing = parse_server_timing(miss->get_header_value("Server-Timing"));
+  for (const char* step : {"parse", "queue", "render", "readback", "encode", "total"}) EXPECT_TRUE(timing.count(step)) << step;
+  EXPECT_GT(timing["render"], 0);
+  EXPECT_GT(timing["encode"], 0);
+  EXPECT_GE(timing["total"], timing["render"] + timing["encode"]);
+  EXPECT_NE(miss->get_header_value("Server-Timing").find("cache;desc=miss"), std::string::npos);
+  EXPECT_EQ(metrics_value(client, "glint_cache_misses_total").value_or(-1), misses + 1);
+
+  auto hit = post(client, scene);
+  ASSERT_TRUE(hit);
+  ASSERT_EQ(hit->status, 200);
+  EXPECT_TRUE(hit->body == miss->body);
+  EXPECT_EQ(hit->get_header_value("ETag"), miss->get_header_value("ETag"));
+  EXPECT_NE(hit->get_header_value("Server-Timing").find("cache;desc=hit"), std::string::npos);
+  EXPECT_EQ(parse_server_timing(hit->get_header_value("Server-Timing"))["render"], 0);
+  EXPECT_EQ(metrics_value(client, "glint_cache_hits_total").value_or(-1), hits + 1);
+}
+
+TEST_F(HttpRender, ExrAndPng16AreServedWithTheirTypesAndStableBytes) {
+  auto client = server_->client();
+  auto exr = post(client, R"({"width": 16, "height": 16, "format": "exr", "objects": [{"shape": "cube"}]})");
+  ASSERT_TRUE(exr);
+  ASSERT_EQ(exr->status, 200) << exr->body;
+  EXPECT_EQ(exr->get_header_value("Content-Type"), "image/x-exr");
+  EXPECT_EQ(exr->body.rfind("\x76\x2f\x31\x01", 0), 0u);  // OpenEXR magic
+  auto png16 = post(client, R"({"width": 16, "height": 16, "format": "png16"})");
+  ASSERT_TRUE(png16);
+  EXPECT_EQ(png16->get_header_value("Content-Type"), "image/png");
+  EXPECT_TRUE(is_png(png16->body));
+}
+
+TEST_F(HttpRender, ManyConcurrentClientsGetCorrectIdenticalImages) {
+  ServerProcess uncached({"--workers", "2", "--cache-bytes", "0"});
+  ASSERT_TRUE(uncached.wait_ready()) << uncached.stderr_text();
+  std::vector<std::string> scenes;
+  std::vector<std::string> expected;
+  auto client = uncached.client();
+  for (int i = 0; i < 4; ++i) {
+    scenes.push_back(unique_scene(48 + 16 * i));
+    auto res = post(client, scenes.back());
+    ASSERT_TRUE(res);
+    ASSERT_EQ(res->status, 200);
+    expected.push_back(res->body);
+  }
+  constexpr int kClients = 16, kRequestsEach = 4;
+  std::atomic<int> good{0}, bad{0};
+  std::vector<std::thread> clients;
+  for (int c = 0; c < kClients; ++c)
+    clients.emplace_back([&, c] {
+      auto mine = uncached.client();
+      for (int r = 0; r < kRequestsEach; ++r) {
+        int which = (c + r) % 4;
+        auto res = post(mine, scenes[which]);
+        (res && res->status == 200 && res->body == expected[which] ? good : bad)++;
+      }
+    });
+  for (auto& thread : clients) thread.join();
+  EXPECT_EQ(good, kClients * kRequestsEach);
+  EXPECT_EQ(bad, 0);
+  EXPECT_EQ(metrics_value(client, "glint_cache_hits_total").value_or(-1), 0);  // every one was rendered
+}
+
+TEST_F(HttpRender, InfoReportsGlAndTheLimitsInForce) {
+  auto client = server_->client();
+  auto res = client.Get("/v1/info");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  nlohmann::json info = nlohmann::json::parse(res->body);
+  EXPECT_FALSE(info["egl"]["platform"].get<std::string>().empty());
+  EXPECT_FALSE(info["gl"]["renderer"].get<std::string>().empty());
+  EXPECT_FALSE(info["gl"]["version"].get<std::string>().empty());
+  EXPECT_EQ(info["limits"]["maxLights"], kMaxLights);
+  EXPECT_EQ(info["limits"]["maxSamples"], info["gl"]["maxSamples"]);
+  EXPECT_EQ(info["limits"]["maxBodyBytes"], 4 << 20);
+  ASSERT_EQ(info["server"]["workers"].size(), 2u);
+  for (const auto& worker : info["server"]["workers"]) EXPECT_GT(worker["pid"].get<int>(), 0);
+}
+
+TEST_F(HttpRender, PresetSceneIsAValidScene) {
+  auto client = server_->client();
+  auto res = client.Get("/v1/presets/sphere");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  EXPECT_EQ(res->get_header_value("Content-Type"), "application/json");
+  ParseResult parsed = parse_scene_text(res->body);
+  EXPECT_TRUE(parsed.ok()) << (parsed.ok() ? "" : to_string(parsed.problems.front()));
+}
+
+TEST_F(HttpRender, OpenApiDocumentDescribesEveryRouteWithTheValidatorsSchema) {
+  auto client = server_->client();
+  auto res = client.Get("/openapi.json");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200);
+  nlohmann::json document = nlohmann::json::parse(res->body);
+  EXPECT_EQ(document["openapi"], "3.1.0");
+  for (const char* path : {"/v1/render", "/v1/presets", "/v1/presets/{name}", "/v1/info", "/healthz", "/readyz",
+                           "/metrics", "/openapi.json"})
+    EXPECT_TRUE(document["paths"].contains(path)) << path;
+  EXPECT_TRUE(document["paths"]["/v1/render"].contains("post"));
+  EXPECT_TRUE(document["paths"]["/v1/render"].contains("get"));
+  EXPECT_TRUE(document["paths"]["/v1/render"]["post"]["responses"].contains("422"));
+
+  nlohmann::json info = nlohmann::json::parse(client.Get("/v1/info")->body);
+  Limits limits;
+  limits.max_width = info["limits"]["maxWidth"];
+  limits.max_height = info["limits"]["maxHeight"];
+  limits.max_pixels = info["limits"]["maxPixels"];
+  limits.max_samples = info["limits"]["maxSamples"];
+  limits.max_triangles = info["limits"]["maxTriangles"];
+  EXPECT_EQ(document["components"]["schemas"]["Scene"], scene_json_schema(limits));
+}
+
+}  // namespace
+}  // namespace glint::test
