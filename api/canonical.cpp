@@ -9,6 +9,29 @@
 #include "api/schema.h"
 
 namespace glint {
+namespace detail {
+
+nlohmann::json value_json(bool value) { return value; }
+nlohmann::json value_json(int value) { return value; }
+nlohmann::json value_json(double value) { return value == 0 ? 0.0 : value; }
+nlohmann::json value_json(const glm::dvec3& v) {
+  return {value_json(v.x), value_json(v.y), value_json(v.z)};
+}
+nlohmann::json value_json(const glm::dvec4& v) {
+  return {value_json(v.x), value_json(v.y), value_json(v.z), value_json(v.w)};
+}
+nlohmann::json value_json(const std::array<int, 2>& value) { return {value[0], value[1]}; }
+nlohmann::json value_json(const std::vector<double>& values) {
+  nlohmann::json out = nlohmann::json::array();
+  for (double x : values) out.push_back(value_json(x));
+  return out;
+}
+nlohmann::json value_json(const std::vector<std::uint32_t>& values) {
+  return nlohmann::json(values);
+}
+
+}  // namespace detail
+
 namespace {
 
 using nlohmann::json;

@@ -19,8 +19,7 @@ std::string vec_text(const glm::dvec3& v) { return value_json(v).dump(); }
 void check_perspective(Context& ctx, const std::string& pointer, const Camera& camera) {
   if (camera.near_plane <= 0)
     ctx.report(child(pointer, "near"), "out_of_range",
-               "expected > 0 with a perspective projection, got " +
-                   number_text(camera.near_plane));
+               "expected > 0 with a perspective projection, got " + number_text(camera.near_plane));
   else if (camera.far_plane <= camera.near_plane)
     ctx.report(child(pointer, "far"), "out_of_range",
                "expected > near (" + number_text(camera.near_plane) +
@@ -31,8 +30,8 @@ void check_different(Context& ctx, const std::string& pointer, std::string_view 
                      double low, double high) {
   if (low != high) return;
   ctx.report(pointer, "out_of_range",
-             "expected a value different from " + std::string(low_name) + " (" +
-                 number_text(low) + "), got " + number_text(high));
+             "expected a value different from " + std::string(low_name) + " (" + number_text(low) +
+                 "), got " + number_text(high));
 }
 
 // gluLookAt is singular when eye == center or up is parallel to the view
@@ -49,8 +48,8 @@ void check_view(Context& ctx, const std::string& pointer, const Camera& camera) 
   const double side = glm::length(glm::cross(forward, camera.up));
   if (!(side > 1e-9 * glm::length(forward) * glm::length(camera.up)))
     ctx.report(child(pointer, "up"), "degenerate_view",
-               "expected a non-zero direction not parallel to center - eye " +
-                   vec_text(forward) + ", got " + vec_text(camera.up));
+               "expected a non-zero direction not parallel to center - eye " + vec_text(forward) +
+                   ", got " + vec_text(camera.up));
 }
 
 void check_camera(Context& ctx, const std::string& pointer, const Camera& camera) {
@@ -136,7 +135,8 @@ bool has_problem_at(const std::vector<Problem>& problems, std::string_view point
 // themselves are valid (a rejected one would be counted at its default).
 void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scene& scene) {
   const std::int64_t pixels = std::int64_t{scene.width} * scene.height;
-  const bool size_valid = !has_problem_at(problems, "/width") && !has_problem_at(problems, "/height");
+  const bool size_valid =
+      !has_problem_at(problems, "/width") && !has_problem_at(problems, "/height");
   if (size_valid && pixels > ctx.limits().max_pixels)
     ctx.report("", "too_many_pixels",
                "expected width × height <= " + std::to_string(ctx.limits().max_pixels) +
@@ -165,8 +165,7 @@ void cap_problems(std::vector<Problem>& problems) {
 // in the document, so they are read last and their problems spliced back in
 // at the place of "objects".
 template <class J>
-void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& document,
-                    Scene& scene) {
+void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& document, Scene& scene) {
   const J* objects = nullptr;
   std::size_t objects_at = 0;
   std::map<std::string, Material> materials;
@@ -182,8 +181,8 @@ void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& docum
   if (objects == nullptr) return;
   std::vector<Problem> object_problems;
   Context object_ctx(ctx.limits(), object_problems);
-  scene.objects = read_objects(object_ctx, "/objects", *objects,
-                               ObjectDefaults{scene.shade_model, &materials});
+  scene.objects =
+      read_objects(object_ctx, "/objects", *objects, ObjectDefaults{scene.shade_model, &materials});
   problems.insert(problems.begin() + static_cast<std::ptrdiff_t>(objects_at),
                   object_problems.begin(), object_problems.end());
 }

@@ -6,13 +6,12 @@
 
 #include <cstddef>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "api/limits.h"
 #include "api/parse.h"
@@ -43,8 +42,8 @@ std::string child(const std::string& pointer, std::size_t index);
 // Replaces each invalid UTF-8 sequence with U+FFFD, so messages can be echoed.
 std::string sanitize_utf8(std::string_view text);
 std::string json_quoted(std::string_view text);  // "\"text\"", escaped and sanitized
-std::string number_text(double x);          // 90, 0.25, 1e+300
-std::string type_text(ValueType type);      // "color ([r,g,b], [r,g,b,a] or a gray number)"
+std::string number_text(double x);               // 90, 0.25, 1e+300
+std::string type_text(ValueType type);           // "color ([r,g,b], [r,g,b,a] or a gray number)"
 std::string range_text(const FieldSpec& spec, const Limits& limits);  // "in [0, 90] or 180"
 
 // "string \"abc\"", "number 1.5", "array [1,2,...]": what the user wrote, bounded in length.
@@ -89,7 +88,7 @@ template <class J>
 bool read_enum(Context& ctx, const std::string& pointer, const FieldSpec& spec, const J& value,
                int& index);
 template <class J, class E>
-  requires std::is_enum_v<E>
+requires std::is_enum_v<E>
 bool read_value(Context& ctx, const std::string& pointer, const FieldSpec& spec, const J& value,
                 E& out) {
   int index = 0;
@@ -135,9 +134,9 @@ void read_member(Context& ctx, const std::string& pointer, const Field<T>& field
 // order: unknown keys are reported, custom fields go to custom(field, value,
 // pointer), the rest into out. Returns the keys present.
 template <class T, class J, class Custom>
-std::vector<std::string_view> read_fields(Context& ctx, const std::string& pointer,
-                                          const J& object, std::span<const Field<T>> fields,
-                                          T& out, Custom&& custom) {
+std::vector<std::string_view> read_fields(Context& ctx, const std::string& pointer, const J& object,
+                                          std::span<const Field<T>> fields, T& out,
+                                          Custom&& custom) {
   std::vector<std::string_view> present;
   for (const auto& item : object.items()) {
     const std::string item_pointer = child(pointer, item.key());
@@ -178,7 +177,7 @@ inline bool contains(const std::vector<std::string_view>& names, std::string_vie
 
 // parse_object.cpp: objects, their shapes, transforms and materials.
 struct ObjectDefaults {
-  ShadeModel shade_model = ShadeModel::smooth;          // the scene's
+  ShadeModel shade_model = ShadeModel::smooth;                 // the scene's
   const std::map<std::string, Material>* materials = nullptr;  // /materials by name
 };
 template <class J>
@@ -188,7 +187,7 @@ template <class J>
 std::vector<Object> read_objects(Context& ctx, const std::string& pointer, const J& value,
                                  const ObjectDefaults& defaults);
 
-// Writing: the model's values as JSON, as canonical_json and the schema's
+// Writing (canonical.cpp): the model's values as JSON, as canonical_json and the schema's
 // defaults write them. -0 is written 0 so equal scenes give equal text.
 nlohmann::json value_json(bool value);
 nlohmann::json value_json(int value);
@@ -199,8 +198,7 @@ nlohmann::json value_json(const std::array<int, 2>& value);
 nlohmann::json value_json(const std::vector<double>& value);
 nlohmann::json value_json(const std::vector<std::uint32_t>& value);
 template <class E>
-  requires std::is_enum_v<E>
-nlohmann::json value_json(E value) {
+requires std::is_enum_v<E> nlohmann::json value_json(E value) {
   return std::string(enum_names<E>()[static_cast<std::size_t>(value)]);
 }
 

@@ -10,13 +10,15 @@ namespace {
 
 std::string names_text(const std::map<std::string, Material>& materials) {
   std::string text;
-  for (const auto& [name, material] : materials) text += (text.empty() ? "" : ", ") + json_quoted(name);
+  for (const auto& [name, material] : materials)
+    text += (text.empty() ? "" : ", ") + json_quoted(name);
   return text.empty() ? "none defined" : text;
 }
 
 std::string shape_names() {
   std::string text;
-  for (std::string_view name : enum_names<ShapeKind>()) text += (text.empty() ? "" : ", ") + json_quoted(name);
+  for (std::string_view name : enum_names<ShapeKind>())
+    text += (text.empty() ? "" : ", ") + json_quoted(name);
   return text;
 }
 
@@ -97,8 +99,7 @@ void check_mesh(Context& ctx, const std::string& pointer,
 }
 
 template <class J>
-std::optional<ShapeKind> read_shape_kind(Context& ctx, const std::string& pointer,
-                                         const J& value) {
+std::optional<ShapeKind> read_shape_kind(Context& ctx, const std::string& pointer, const J& value) {
   int index = 0;
   if (!read_enum(ctx, pointer, find_field(object_fields(), "shape")->spec, value, index))
     return std::nullopt;

@@ -10,7 +10,7 @@
 namespace glint::detail {
 namespace {
 
-constexpr std::size_t kMaxEchoChars = 60;  // of a value quoted back in a message
+constexpr std::size_t kMaxEchoChars = 60;   // of a value quoted back in a message
 constexpr double kMaxIndex = 4294967295.0;  // indices are uint32
 
 template <class J>
@@ -62,9 +62,9 @@ std::size_t utf8_length(std::string_view text, std::size_t i) {
   if (length == 0 || lead > 0xF4 || i + length > text.size()) return 0;
   for (std::size_t k = 1; k < length; ++k)
     if ((byte(i + k) & 0xC0) != 0x80) return 0;
-  if (lead == 0xE0 && byte(i + 1) < 0xA0) return 0;  // overlong
+  if (lead == 0xE0 && byte(i + 1) < 0xA0) return 0;   // overlong
   if (lead == 0xED && byte(i + 1) >= 0xA0) return 0;  // surrogate
-  if (lead == 0xF0 && byte(i + 1) < 0x90) return 0;  // overlong
+  if (lead == 0xF0 && byte(i + 1) < 0x90) return 0;   // overlong
   if (lead == 0xF4 && byte(i + 1) >= 0x90) return 0;  // beyond U+10FFFF
   return length;
 }
@@ -93,7 +93,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
     for (std::size_t j = 1; j <= b.size(); ++j) {
       const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
       d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) && lower(a[i - 2]) == lower(b[j - 1]))
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
         d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   return d[a.size()][b.size()];
@@ -129,8 +130,8 @@ bool check_range(Context& ctx, const std::string& pointer, const FieldSpec& spec
                  double x) {
   if (in_range(spec, ctx.limits(), x)) return true;
   ctx.report(pointer, "out_of_range",
-             "expected " + type_text(spec.type) + " " + range_text(spec, ctx.limits()) +
-                 ", got " + echo(value));
+             "expected " + type_text(spec.type) + " " + range_text(spec, ctx.limits()) + ", got " +
+                 echo(value));
   return false;
 }
 
@@ -148,7 +149,8 @@ bool read_vector(Context& ctx, const std::string& pointer, const J& value, std::
     return false;
   }
   bool ok = true;
-  for (std::size_t i = 0; i < length; ++i) ok &= read_finite(ctx, child(pointer, i), value[i], out[i]);
+  for (std::size_t i = 0; i < length; ++i)
+    ok &= read_finite(ctx, child(pointer, i), value[i], out[i]);
   return ok;
 }
 
@@ -236,19 +238,32 @@ std::string number_text(double x) {
 
 std::string type_text(ValueType type) {
   switch (type) {
-    case ValueType::boolean: return "boolean";
-    case ValueType::integer: return "integer";
-    case ValueType::number: return "number";
-    case ValueType::string: return "string";
-    case ValueType::color: return "color ([r,g,b], [r,g,b,a] or a gray number)";
-    case ValueType::vec3: return "array of 3 numbers";
-    case ValueType::vec4: return "array of 4 numbers";
-    case ValueType::int_pair: return "array of 2 integers";
-    case ValueType::number_array: return "array of numbers";
-    case ValueType::index_array: return "array of integers";
-    case ValueType::object: return "object";
-    case ValueType::array: return "array";
-    case ValueType::map: return "object";
+    case ValueType::boolean:
+      return "boolean";
+    case ValueType::integer:
+      return "integer";
+    case ValueType::number:
+      return "number";
+    case ValueType::string:
+      return "string";
+    case ValueType::color:
+      return "color ([r,g,b], [r,g,b,a] or a gray number)";
+    case ValueType::vec3:
+      return "array of 3 numbers";
+    case ValueType::vec4:
+      return "array of 4 numbers";
+    case ValueType::int_pair:
+      return "array of 2 integers";
+    case ValueType::number_array:
+      return "array of numbers";
+    case ValueType::index_array:
+      return "array of integers";
+    case ValueType::object:
+      return "object";
+    case ValueType::array:
+      return "array";
+    case ValueType::map:
+      return "object";
   }
   return "value";
 }
@@ -278,7 +293,8 @@ std::string describe(const J& value) {
 template <class J>
 void report_wrong_type(Context& ctx, const std::string& pointer, std::string_view expected,
                        const J& value) {
-  ctx.report(pointer, "wrong_type", "expected " + std::string(expected) + ", got " + describe(value));
+  ctx.report(pointer, "wrong_type",
+             "expected " + std::string(expected) + ", got " + describe(value));
 }
 
 template <class J>
@@ -389,8 +405,12 @@ bool read_value(Context& ctx, const std::string& pointer, const FieldSpec& spec,
   }
   std::vector<double> numbers(value.size());
   bool ok = true;
-  for (std::size_t i = 0; i < value.size(); ++i)
-    ok &= read_finite(ctx, child(pointer, i), value[i], numbers[i]);
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const J& element = value[i];
+    if (element.is_number() && std::isfinite(numbers[i] = element.template get<double>()))
+      continue;  // the common case, without building a pointer (meshes are large)
+    ok &= read_finite(ctx, child(pointer, i), element, numbers[i]);
+  }
   if (ok) out = std::move(numbers);
   return ok;
 }
@@ -406,6 +426,10 @@ bool read_value(Context& ctx, const std::string& pointer, const FieldSpec& spec,
   std::vector<std::uint32_t> indices(value.size());
   bool ok = true;
   for (std::size_t i = 0; i < value.size(); ++i) {
+    if (value[i].is_number_unsigned() && value[i].template get<std::uint64_t>() <= kMaxIndex) {
+      indices[i] = static_cast<std::uint32_t>(value[i].template get<std::uint64_t>());
+      continue;  // the common case, without building a pointer
+    }
     double x = 0;
     const std::string element = child(pointer, i);
     const bool valid = read_integral(ctx, element, value[i], x) &&
@@ -431,9 +455,8 @@ bool read_enum(Context& ctx, const std::string& pointer, const FieldSpec& spec, 
     return true;
   }
   ctx.report(pointer, "invalid_value",
-             "expected one of " +
-                 join_quoted({spec.enum_values.begin(), spec.enum_values.end()}) + ", got " +
-                 json_quoted(text));
+             "expected one of " + join_quoted({spec.enum_values.begin(), spec.enum_values.end()}) +
+                 ", got " + json_quoted(text));
   return false;
 }
 
@@ -443,45 +466,25 @@ bool read_numbers(Context& ctx, const std::string& pointer, const J& value, std:
   return read_vector(ctx, pointer, value, length, out);
 }
 
-nlohmann::json value_json(bool value) { return value; }
-nlohmann::json value_json(int value) { return value; }
-nlohmann::json value_json(double value) { return value == 0 ? 0.0 : value; }
-nlohmann::json value_json(const glm::dvec3& v) {
-  return {value_json(v.x), value_json(v.y), value_json(v.z)};
-}
-nlohmann::json value_json(const glm::dvec4& v) {
-  return {value_json(v.x), value_json(v.y), value_json(v.z), value_json(v.w)};
-}
-nlohmann::json value_json(const std::array<int, 2>& value) { return {value[0], value[1]}; }
-nlohmann::json value_json(const std::vector<double>& values) {
-  nlohmann::json out = nlohmann::json::array();
-  for (double x : values) out.push_back(value_json(x));
-  return out;
-}
-nlohmann::json value_json(const std::vector<std::uint32_t>& values) {
-  return nlohmann::json(values);
-}
-
-#define GLINT_INSTANTIATE_READERS(J)                                                          \
-  template std::string describe<J>(const J&);                                                 \
-  template void report_wrong_type<J>(Context&, const std::string&, std::string_view, const J&); \
-  template bool expect_object<J>(Context&, const std::string&, const J&);                     \
-  template bool expect_array<J>(Context&, const std::string&, const J&);                      \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&, bool&); \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&, int&);  \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              double&);                                                       \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              glm::dvec3&);                                                   \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              glm::dvec4&);                                                   \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              std::array<int, 2>&);                                           \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              std::vector<double>&);                                          \
-  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,       \
-                              std::vector<std::uint32_t>&);                                   \
-  template bool read_enum<J>(Context&, const std::string&, const FieldSpec&, const J&, int&);  \
+#define GLINT_INSTANTIATE_READERS(J)                                                              \
+  template std::string describe<J>(const J&);                                                     \
+  template void report_wrong_type<J>(Context&, const std::string&, std::string_view, const J&);   \
+  template bool expect_object<J>(Context&, const std::string&, const J&);                         \
+  template bool expect_array<J>(Context&, const std::string&, const J&);                          \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&, bool&);   \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&, int&);    \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&, double&); \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,           \
+                              glm::dvec3&);                                                       \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,           \
+                              glm::dvec4&);                                                       \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,           \
+                              std::array<int, 2>&);                                               \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,           \
+                              std::vector<double>&);                                              \
+  template bool read_value<J>(Context&, const std::string&, const FieldSpec&, const J&,           \
+                              std::vector<std::uint32_t>&);                                       \
+  template bool read_enum<J>(Context&, const std::string&, const FieldSpec&, const J&, int&);     \
   template bool read_numbers<J>(Context&, const std::string&, const J&, std::size_t, double*);
 
 GLINT_INSTANTIATE_READERS(nlohmann::json)

@@ -4,9 +4,8 @@
 
 #include <cassert>
 #include <cmath>
-#include <numbers>
-
 #include <glm/gtc/type_ptr.hpp>
+#include <numbers>
 
 namespace glint {
 namespace {

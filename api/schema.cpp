@@ -20,13 +20,16 @@ constexpr const char* kRef = "$ref";
 json ref(std::string_view name) { return {{kRef, "#/$defs/" + std::string(name)}}; }
 
 json numbers(int length, const char* item_type = "number") {
-  return {{"type", "array"}, {"items", {{"type", item_type}}}, {"minItems", length},
+  return {{"type", "array"},
+          {"items", {{"type", item_type}}},
+          {"minItems", length},
           {"maxItems", length}};
 }
 
 void add_bounds(json& schema, const FieldSpec& spec, const Limits& limits) {
   const double max = field_max(spec, limits);
-  if (std::isfinite(spec.min)) schema[spec.min_exclusive ? "exclusiveMinimum" : "minimum"] = spec.min;
+  if (std::isfinite(spec.min))
+    schema[spec.min_exclusive ? "exclusiveMinimum" : "minimum"] = spec.min;
   if (std::isfinite(max)) schema[spec.max_exclusive ? "exclusiveMaximum" : "maximum"] = max;
 }
 
@@ -39,12 +42,18 @@ json powers_of_two(double max) {
 json value_schema(const FieldSpec& spec, const Limits& limits) {
   json schema;
   switch (spec.type) {
-    case ValueType::boolean: return {{"type", "boolean"}};
-    case ValueType::string: return {{"type", "string"}, {"enum", spec.enum_values}};
-    case ValueType::color: return ref("color");
-    case ValueType::vec3: return numbers(3);
-    case ValueType::vec4: return numbers(4);
-    case ValueType::number_array: return {{"type", "array"}, {"items", {{"type", "number"}}}};
+    case ValueType::boolean:
+      return {{"type", "boolean"}};
+    case ValueType::string:
+      return {{"type", "string"}, {"enum", spec.enum_values}};
+    case ValueType::color:
+      return ref("color");
+    case ValueType::vec3:
+      return numbers(3);
+    case ValueType::vec4:
+      return numbers(4);
+    case ValueType::number_array:
+      return {{"type", "array"}, {"items", {{"type", "number"}}}};
     case ValueType::index_array:
       return {{"type", "array"},
               {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", 4294967295.0}}}};
@@ -90,7 +99,8 @@ json object_schema(std::span<const Field<T>> fields, const T& defaults, const Li
 json color_only(const FieldSpec&) { return ref("color"); }
 
 json material_ref() {
-  return {{"oneOf", {ref("material"), {{"type", "string"}, {"description", "a name in /materials"}}}}};
+  return {
+      {"oneOf", {ref("material"), {{"type", "string"}, {"description", "a name in /materials"}}}}};
 }
 
 json step_schema() {
@@ -121,7 +131,7 @@ json object_schema_of(const ShapeSpec& spec, const Limits& limits, const json& c
   const std::string name = detail::value_json(spec.kind).get<std::string>();
   json schema = common;
   const json parameters = object_schema<Shape>(shape_fields(spec.kind), default_shape(spec.kind),
-                                                limits, color_only)["properties"];
+                                               limits, color_only)["properties"];
   schema["properties"].update(parameters);
   schema["properties"]["shape"]["const"] = name;
   schema["properties"]["shape"].erase("enum");
@@ -133,7 +143,8 @@ json object_schema_of(const ShapeSpec& spec, const Limits& limits, const json& c
 json objects_schema(const Limits& limits) {
   const json common = object_schema<Object>(object_fields(), Object{}, limits, object_custom);
   json one_of = json::array();
-  for (const ShapeSpec& spec : shape_specs()) one_of.push_back(object_schema_of(spec, limits, common));
+  for (const ShapeSpec& spec : shape_specs())
+    one_of.push_back(object_schema_of(spec, limits, common));
   return {{"oneOf", one_of}};
 }
 
@@ -187,12 +198,12 @@ class TableWriter {
 
   void add_steps() {
     for (const TransformStepSpec& spec : transform_step_specs())
-      rows_.push_back({{"pointer", "/objects/*/transform/*/" + std::string(spec.name)},
-                       {"glName", spec.gl_name},
-                       {"type", spec.kind == TransformStep::Kind::scale ? "number or vec3"
-                                                                         : "array"},
-                       {"length", spec.length},
-                       {"description", spec.description}});
+      rows_.push_back(
+          {{"pointer", "/objects/*/transform/*/" + std::string(spec.name)},
+           {"glName", spec.gl_name},
+           {"type", spec.kind == TransformStep::Kind::scale ? "number or vec3" : "array"},
+           {"length", spec.length},
+           {"description", spec.description}});
   }
 
   json rows() const { return rows_; }
@@ -212,10 +223,9 @@ class TableWriter {
   }
 
   static const char* type_name(ValueType type) {
-    constexpr const char* kNames[] = {"boolean", "integer",      "number",      "string",
-                                      "color",   "vec3",         "vec4",        "integer pair",
-                                      "numbers", "indices",      "object",      "array",
-                                      "map"};
+    constexpr const char* kNames[] = {"boolean", "integer", "number",       "string",  "color",
+                                      "vec3",    "vec4",    "integer pair", "numbers", "indices",
+                                      "object",  "array",   "map"};
     return kNames[static_cast<std::size_t>(type)];
   }
 

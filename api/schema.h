@@ -10,12 +10,11 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string_view>
 #include <variant>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "api/limits.h"
 #include "api/scene.h"
@@ -61,11 +60,11 @@ struct FieldSpec {
 
 // Which member of T a field fills; monostate for custom fields.
 template <class T>
-using Member = std::variant<std::monostate, bool T::*, int T::*, double T::*, glm::dvec3 T::*,
-                            glm::dvec4 T::*, std::array<int, 2> T::*, std::vector<double> T::*,
-                            std::vector<std::uint32_t> T::*, ShadeModel T::*, Projection T::*,
-                            ColorControl T::*, SpecularTerm T::*, ImageFormat T::*,
-                            LightSpace T::*>;
+using Member =
+    std::variant<std::monostate, bool T::*, int T::*, double T::*, glm::dvec3 T::*, glm::dvec4 T::*,
+                 std::array<int, 2> T::*, std::vector<double> T::*, std::vector<std::uint32_t> T::*,
+                 ShadeModel T::*, Projection T::*, ColorControl T::*, SpecularTerm T::*,
+                 ImageFormat T::*, LightSpace T::*>;
 
 template <class T>
 struct Field {

@@ -1,10 +1,11 @@
 // canonical_json: parse(canonical(s)) == s on every example and on random
 // scenes; equivalent inputs give the same text; different scenes do not.
-#include <random>
+#include "api/canonical.h"
 
 #include <gtest/gtest.h>
 
-#include "api/canonical.h"
+#include <random>
+
 #include "api/presets.h"
 #include "api_test_helpers.h"
 
@@ -44,8 +45,10 @@ class RandomScene {
     maybe(d, "samples", json(1 << integer(0, 3)));
     maybe(d, "format", pick({"png", "png16", "exr"}));
     maybe(d, "shadeModel", pick({"flat", "smooth", "phong"}));
-    maybe(d, "lightModel", json{{"ambient", color()}, {"twoSide", coin()},
-                                {"colorControl", pick({"single", "separateSpecular"})}});
+    maybe(d, "lightModel",
+          json{{"ambient", color()},
+               {"twoSide", coin()},
+               {"colorControl", pick({"single", "separateSpecular"})}});
     if (coin()) {
       d["lights"] = json::array();
       for (int i = integer(0, 8); i > 0; --i) d["lights"].push_back(light());
@@ -59,7 +62,9 @@ class RandomScene {
  private:
   bool coin() { return std::uniform_int_distribution<int>(0, 1)(rng_) == 1; }
   int integer(int lo, int hi) { return std::uniform_int_distribution<int>(lo, hi)(rng_); }
-  double number(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
+  double number(double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng_);
+  }
   json pick(std::initializer_list<const char*> names) {
     return *(names.begin() + integer(0, static_cast<int>(names.size()) - 1));
   }
@@ -73,9 +78,12 @@ class RandomScene {
   }
   json color() {
     switch (integer(0, 2)) {
-      case 0: return number(-1, 2);
-      case 1: return vec(3, 0, 1);
-      default: return vec(4, 0, 1);
+      case 0:
+        return number(-1, 2);
+      case 1:
+        return vec(3, 0, 1);
+      default:
+        return vec(4, 0, 1);
     }
   }
   json light() {
@@ -102,20 +110,36 @@ class RandomScene {
   }
   json shape(json& o) {
     switch (integer(0, 5)) {
-      case 0: o["radius"] = number(0.1, 3), o["slices"] = integer(3, 40); return "sphere";
-      case 1: o["base"] = number(0.1, 2), o["stacks"] = integer(1, 9); return "cone";
-      case 2: o["innerRadius"] = number(0.1, 0.5), o["rings"] = integer(3, 40); return "torus";
-      case 3: o["innerRadius"] = number(0, 0.5), o["loops"] = integer(1, 4); return "disk";
-      case 4: o["subdivisions"] = {integer(1, 9), integer(1, 9)}; return "square";
-      default: o["positions"] = vec(9); return "mesh";
+      case 0:
+        o["radius"] = number(0.1, 3), o["slices"] = integer(3, 40);
+        return "sphere";
+      case 1:
+        o["base"] = number(0.1, 2), o["stacks"] = integer(1, 9);
+        return "cone";
+      case 2:
+        o["innerRadius"] = number(0.1, 0.5), o["rings"] = integer(3, 40);
+        return "torus";
+      case 3:
+        o["innerRadius"] = number(0, 0.5), o["loops"] = integer(1, 4);
+        return "disk";
+      case 4:
+        o["subdivisions"] = {integer(1, 9), integer(1, 9)};
+        return "square";
+      default:
+        o["positions"] = vec(9);
+        return "mesh";
     }
   }
   json step() {
     switch (integer(0, 3)) {
-      case 0: return {{"translate", vec(3)}};
-      case 1: return {{"rotate", json{number(-360, 360), 0.5, 1, number(-1, 1)}}};
-      case 2: return {{"scale", coin() ? json(number(0.5, 2)) : vec(3, 0.5, 2)}};
-      default: return {{"matrix", {2, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 1, 2, 3, 1}}};
+      case 0:
+        return {{"translate", vec(3)}};
+      case 1:
+        return {{"rotate", json{number(-360, 360), 0.5, 1, number(-1, 1)}}};
+      case 2:
+        return {{"scale", coin() ? json(number(0.5, 2)) : vec(3, 0.5, 2)}};
+      default:
+        return {{"matrix", {2, 0, 0, 0, 0, 1, 1, 0, 0, 0, 1, 0, 1, 2, 3, 1}}};
     }
   }
   json object() {
@@ -179,7 +203,8 @@ TEST(Canonical, DifferentScenesGiveDifferentText) {
 }
 
 TEST(Canonical, WritesEveryFieldWithFourNumberColoursAndOnlyTheKindsParameters) {
-  const json c = canonical_json(parse_ok(R"({"objects": [{"shape": "cube", "material": {"color": 0.5}},
+  const json c =
+      canonical_json(parse_ok(R"({"objects": [{"shape": "cube", "material": {"color": 0.5}},
       {"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0]}]})"));
   EXPECT_EQ(c["background"], json({0.0, 0.0, 0.0, 1.0}));
   EXPECT_EQ(c["lights"].size(), 1u);

@@ -23,8 +23,9 @@ TEST_P(Rejects, WithOneProblemAtThePointer) {
   const Case& c = GetParam();
   const ParseResult result = test::parse(c.text);
   EXPECT_FALSE(result.scene.has_value());
-  ASSERT_EQ(result.problems.size(), 1u) << (result.problems.empty() ? "" : to_string(result.problems[0]))
-                                        << (result.problems.size() > 1 ? "\n" + to_string(result.problems[1]) : "");
+  ASSERT_EQ(result.problems.size(), 1u)
+      << (result.problems.empty() ? "" : to_string(result.problems[0]))
+      << (result.problems.size() > 1 ? "\n" + to_string(result.problems[1]) : "");
   const Problem& p = result.problems[0];
   EXPECT_EQ(p.pointer, c.pointer) << to_string(p);
   EXPECT_EQ(p.code, c.code) << to_string(p);
@@ -85,8 +86,8 @@ INSTANTIATE_TEST_SUITE_P(
              "out_of_range", "different from left"},
         Case{R"({"camera": {"projection": "ortho", "bottom": 3, "top": 3}})", "/camera/top",
              "out_of_range", "different from bottom"},
-        Case{R"({"camera": {"projection": "orthographic"}})", "/camera/projection",
-             "invalid_value", "\"ortho\""},
+        Case{R"({"camera": {"projection": "orthographic"}})", "/camera/projection", "invalid_value",
+             "\"ortho\""},
         Case{R"({"camera": {"eye": [0, 0, 0], "center": [0, 0, 0]}})", "/camera/center",
              "degenerate_view", "different from eye"},
         Case{R"({"camera": {"eye": [0, 5, 0]}})", "/camera/up", "degenerate_view",
@@ -101,15 +102,14 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     LightModel, Rejects,
-    testing::Values(
-        Case{R"({"lightModel": {"twoSide": 1}})", "/lightModel/twoSide", "wrong_type",
-             "expected boolean, got number 1"},
-        Case{R"({"lightModel": {"colorControl": "separate"}})", "/lightModel/colorControl",
-             "invalid_value", "\"separateSpecular\""},
-        Case{R"({"lightModel": {"specularTerm": "phong"}})", "/lightModel/specularTerm",
-             "invalid_value", "\"halfVector\", \"reflection\""},
-        Case{R"({"lightModel": {"twoSided": true}})", "/lightModel/twoSided", "unknown_field",
-             "did you mean \"twoSide\""}));
+    testing::Values(Case{R"({"lightModel": {"twoSide": 1}})", "/lightModel/twoSide", "wrong_type",
+                         "expected boolean, got number 1"},
+                    Case{R"({"lightModel": {"colorControl": "separate"}})",
+                         "/lightModel/colorControl", "invalid_value", "\"separateSpecular\""},
+                    Case{R"({"lightModel": {"specularTerm": "phong"}})", "/lightModel/specularTerm",
+                         "invalid_value", "\"halfVector\", \"reflection\""},
+                    Case{R"({"lightModel": {"twoSided": true}})", "/lightModel/twoSided",
+                         "unknown_field", "did you mean \"twoSide\""}));
 
 INSTANTIATE_TEST_SUITE_P(
     Lights, Rejects,
@@ -190,20 +190,20 @@ INSTANTIATE_TEST_SUITE_P(
              "out_of_range", "got 4294967299"},
         Case{R"({"objects": [{"shape": "torus", "innerRadius": 0}]})", "/objects/0/innerRadius",
              "out_of_range", "> 0"},
-        Case{R"({"objects": [{"shape": "torus", "sides": 2}]})", "/objects/0/sides",
-             "out_of_range", "in [3, 1024]"},
+        Case{R"({"objects": [{"shape": "torus", "sides": 2}]})", "/objects/0/sides", "out_of_range",
+             "in [3, 1024]"},
         Case{R"({"objects": [{"shape": "disk", "innerRadius": -0.1}]})", "/objects/0/innerRadius",
              "out_of_range", ">= 0"},
         Case{R"({"objects": [{"shape": "disk", "innerRadius": 1}]})", "/objects/0/innerRadius",
              "out_of_range", "expected < outerRadius (1), got 1"},
-        Case{R"({"objects": [{"shape": "disk", "loops": 0}]})", "/objects/0/loops",
-             "out_of_range", "in [1, 1024]"},
+        Case{R"({"objects": [{"shape": "disk", "loops": 0}]})", "/objects/0/loops", "out_of_range",
+             "in [1, 1024]"},
         Case{R"({"objects": [{"shape": "square", "subdivisions": [1, 0]}]})",
              "/objects/0/subdivisions/1", "out_of_range", "got 0"},
-        Case{R"({"objects": [{"shape": "square", "subdivisions": 2}]})",
-             "/objects/0/subdivisions", "wrong_type", "expected array of 2 integers"},
-        Case{R"({"objects": [{"shape": "teapot", "size": -1}]})", "/objects/0/size",
-             "out_of_range", "> 0"},
+        Case{R"({"objects": [{"shape": "square", "subdivisions": 2}]})", "/objects/0/subdivisions",
+             "wrong_type", "expected array of 2 integers"},
+        Case{R"({"objects": [{"shape": "teapot", "size": -1}]})", "/objects/0/size", "out_of_range",
+             "> 0"},
         Case{R"({"objects": [{"shape": "cube", "shadeModel": "faceted"}]})",
              "/objects/0/shadeModel", "invalid_value", "\"flat\""},
         Case{R"({"objects": [7]})", "/objects/0", "wrong_type", "expected object, got number 7"}));
@@ -221,7 +221,8 @@ INSTANTIATE_TEST_SUITE_P(
              "/objects/0/positions", "wrong_length", "a multiple of 9 numbers, got 6"},
         Case{R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
                               "normals": [0, 0, 1]}]})",
-             "/objects/0/normals", "wrong_length", "expected 9 numbers (as many as positions), got 3"},
+             "/objects/0/normals", "wrong_length",
+             "expected 9 numbers (as many as positions), got 3"},
         Case{R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
                               "indices": [0, 1]}]})",
              "/objects/0/indices", "wrong_length", "multiple of 3 indices"},
@@ -230,7 +231,8 @@ INSTANTIATE_TEST_SUITE_P(
              "/objects/0/indices", "wrong_length", "got 0"},
         Case{R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
                               "indices": [0, 1, 3]}]})",
-             "/objects/0/indices/2", "out_of_range", "expected an index < the vertex count 3, got 3"},
+             "/objects/0/indices/2", "out_of_range",
+             "expected an index < the vertex count 3, got 3"},
         Case{R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
                               "indices": [0, 1, -2]}]})",
              "/objects/0/indices/2", "out_of_range", "got -2"},
@@ -284,16 +286,17 @@ TEST(ParseErrors, AllProblemsAtOnceInDocumentOrder) {
       "camera": {"fovy": 200}})");
   std::vector<std::string> pointers;
   for (const Problem& p : result.problems) pointers.push_back(p.pointer);
-  EXPECT_EQ(pointers, (std::vector<std::string>{
-                          "/objects/0/radius", "/objects/0/height", "/objects/1/material", "/width",
-                          "/lights/0/spotCutoff", "/lights/0/bogus", "/materials/m/shininess",
-                          "/zzz", "/camera/fovy"}));
+  EXPECT_EQ(pointers, (std::vector<std::string>{"/objects/0/radius", "/objects/0/height",
+                                                "/objects/1/material", "/width",
+                                                "/lights/0/spotCutoff", "/lights/0/bogus",
+                                                "/materials/m/shininess", "/zzz", "/camera/fovy"}));
   EXPECT_FALSE(result.scene);
 }
 
 TEST(ParseErrors, TooManyProblemsAreCapped) {
   std::string text = "{";
-  for (int i = 0; i < 150; ++i) text += (i ? "," : "") + std::string("\"k") + std::to_string(i) + "\": 1";
+  for (int i = 0; i < 150; ++i)
+    text += (i ? "," : "") + std::string("\"k") + std::to_string(i) + "\": 1";
   const ParseResult result = test::parse(text + "}");
   ASSERT_EQ(result.problems.size(), 101u);
   EXPECT_EQ(result.problems.back().code, "too_many_problems");
@@ -308,13 +311,15 @@ TEST(ParseErrors, LimitsComeFromTheServer) {
   limits.max_triangles = 100;
   const auto codes = [&](const char* text) {
     std::string out;
-    for (const Problem& p : test::parse(text, limits).problems) out += p.pointer + " " + p.code + ";";
+    for (const Problem& p : test::parse(text, limits).problems)
+      out += p.pointer + " " + p.code + ";";
     return out;
   };
   EXPECT_EQ(codes(R"({"width": 101, "height": 10})"), "/width out_of_range;");
   EXPECT_EQ(codes(R"({"width": 100, "height": 100})"), " too_many_pixels;");
   EXPECT_EQ(codes(R"({"width": 50, "height": 50, "samples": 8})"), "/samples out_of_range;");
-  EXPECT_EQ(codes(R"({"width": 50, "height": 50, "samples": 4, "objects": [{"shape": "cube"}]})"), "");
+  EXPECT_EQ(codes(R"({"width": 50, "height": 50, "samples": 4, "objects": [{"shape": "cube"}]})"),
+            "");
   EXPECT_EQ(codes(R"({"width": 50, "height": 50, "objects": [{"shape": "sphere"}]})"),
             "/objects too_many_triangles;");
   const ParseResult samples = test::parse(R"({"width": 50, "height": 50, "samples": 8})", limits);
@@ -326,7 +331,8 @@ TEST(ParseErrors, NumberBeyondDoubleIsMalformedJsonWithItsPlace) {
   ASSERT_EQ(result.problems.size(), 1u);
   EXPECT_EQ(result.problems[0].code, "malformed_json");
   EXPECT_EQ(result.problems[0].pointer, "");
-  EXPECT_NE(result.problems[0].message.find("line 2"), std::string::npos) << result.problems[0].message;
+  EXPECT_NE(result.problems[0].message.find("line 2"), std::string::npos)
+      << result.problems[0].message;
   EXPECT_NE(result.problems[0].message.find("1e400"), std::string::npos);
 }
 
@@ -354,7 +360,8 @@ TEST(ParseErrors, InvalidUtf8InTextIsSanitizedInTheMessage) {
   ASSERT_EQ(result.problems.size(), 1u);
   EXPECT_EQ(result.problems[0].code, "malformed_json");
   expect_valid_utf8(result.problems[0].message);
-  EXPECT_NE(result.problems[0].message.find("UTF-8"), std::string::npos) << result.problems[0].message;
+  EXPECT_NE(result.problems[0].message.find("UTF-8"), std::string::npos)
+      << result.problems[0].message;
 }
 
 TEST(ParseErrors, InvalidUtf8InABuiltDocumentIsSanitized) {

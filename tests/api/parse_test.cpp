@@ -60,7 +60,8 @@ TEST(Parse, ColorForms) {
 
 TEST(Parse, Camera) {
   const Camera camera = parse_ok(R"({"camera": {"eye": [1, 2, 3], "center": [0, 1, 0],
-      "up": [0, 0, 1], "fovy": 30, "near": 0.5, "far": 50}})").camera;
+      "up": [0, 0, 1], "fovy": 30, "near": 0.5, "far": 50}})")
+                            .camera;
   EXPECT_EQ(camera.eye, glm::dvec3(1, 2, 3));
   EXPECT_EQ(camera.center, glm::dvec3(0, 1, 0));
   EXPECT_EQ(camera.up, glm::dvec3(0, 0, 1));
@@ -69,7 +70,8 @@ TEST(Parse, Camera) {
   EXPECT_EQ(camera.far_plane, 50);
   EXPECT_EQ(camera.projection, Projection::perspective);
   const Camera ortho = parse_ok(R"({"camera": {"projection": "ortho", "left": -2, "right": 3,
-      "bottom": -4, "top": 5, "near": -1, "far": 1}})").camera;
+      "bottom": -4, "top": 5, "near": -1, "far": 1}})")
+                           .camera;
   EXPECT_EQ(ortho.projection, Projection::ortho);
   EXPECT_EQ(ortho.left, -2);
   EXPECT_EQ(ortho.right, 3);
@@ -82,7 +84,8 @@ TEST(Parse, Camera) {
 TEST(Parse, LightModel) {
   const LightModel model = parse_ok(R"({"lightModel": {"ambient": [0.1, 0.2, 0.3, 0.4],
       "localViewer": true, "twoSide": true, "colorControl": "separateSpecular",
-      "specularTerm": "reflection"}})").light_model;
+      "specularTerm": "reflection"}})")
+                               .light_model;
   EXPECT_EQ(model.ambient, Color(0.1, 0.2, 0.3, 0.4));
   EXPECT_TRUE(model.local_viewer);
   EXPECT_TRUE(model.two_side);
@@ -95,7 +98,8 @@ TEST(Parse, EveryLightField) {
   const Light light = parse_ok(R"({"lights": [{"enabled": false, "position": [1, 2, 3, 1],
       "space": "eye", "ambient": 0.1, "diffuse": [0.2, 0.3, 0.4], "specular": [0.5, 0.6, 0.7, 0.8],
       "constantAttenuation": 0.5, "linearAttenuation": 0.25, "quadraticAttenuation": 0.125,
-      "spotDirection": [0, -1, 0], "spotCutoff": 45, "spotExponent": 12}]})").lights[0];
+      "spotDirection": [0, -1, 0], "spotCutoff": 45, "spotExponent": 12}]})")
+                          .lights[0];
   EXPECT_FALSE(light.enabled);
   EXPECT_EQ(light.position, glm::dvec4(1, 2, 3, 1));
   EXPECT_EQ(light.space, LightSpace::eye);
@@ -109,7 +113,10 @@ TEST(Parse, EveryLightField) {
   EXPECT_EQ(light.spot_cutoff_deg, 45);
   EXPECT_EQ(light.spot_exponent, 12);
   EXPECT_EQ(parse_ok(R"({"lights": [{"spotCutoff": 180}, {"spotCutoff": 0},
-      {"spotCutoff": 90}]})").lights[2].spot_cutoff_deg, 90);
+      {"spotCutoff": 90}]})")
+                .lights[2]
+                .spot_cutoff_deg,
+            90);
 }
 
 TEST(Parse, LightColorShorthandSetsAllThree) {
@@ -132,19 +139,24 @@ TEST(Parse, ExplicitLightColorWinsOverShorthandInAnyOrder) {
 TEST(Parse, MaterialFieldsAndColorShorthand) {
   const Material m = parse_ok(R"({"objects": [{"shape": "cube", "material": {"ambient": 0.1,
       "diffuse": [0.2, 0.3, 0.4, 0.5], "specular": 1, "emission": [0, 0.1, 0], "shininess": 64}}]})")
-                         .objects[0].material;
+                         .objects[0]
+                         .material;
   EXPECT_EQ(m.ambient, Color(0.1, 0.1, 0.1, 1));
   EXPECT_EQ(m.diffuse, Color(0.2, 0.3, 0.4, 0.5));
   EXPECT_EQ(m.specular, Color(1, 1, 1, 1));
   EXPECT_EQ(m.emission, Color(0, 0.1, 0, 1));
   EXPECT_EQ(m.shininess, 64);
   const Material shorthand = parse_ok(R"({"objects": [{"shape": "cube",
-      "material": {"color": [1, 0, 0]}}]})").objects[0].material;
+      "material": {"color": [1, 0, 0]}}]})")
+                                 .objects[0]
+                                 .material;
   EXPECT_EQ(shorthand.ambient, Color(1, 0, 0, 1));
   EXPECT_EQ(shorthand.diffuse, Color(1, 0, 0, 1));
   EXPECT_EQ(shorthand.specular, Color(0, 0, 0, 1));  // color leaves specular alone
   const Material explicit_wins = parse_ok(R"({"objects": [{"shape": "cube",
-      "material": {"diffuse": 0.5, "color": [1, 0, 0]}}]})").objects[0].material;
+      "material": {"diffuse": 0.5, "color": [1, 0, 0]}}]})")
+                                     .objects[0]
+                                     .material;
   EXPECT_EQ(explicit_wins.diffuse, Color(0.5, 0.5, 0.5, 1));
   EXPECT_EQ(explicit_wins.ambient, Color(1, 0, 0, 1));
 }
@@ -182,13 +194,18 @@ struct KindDefaults {
 };
 
 TEST(Parse, EveryShapeKindWithItsDefaults) {
-  for (const KindDefaults& k :
-       {KindDefaults{"sphere", ShapeKind::sphere}, {"cube", ShapeKind::cube},
-        {"cone", ShapeKind::cone}, {"cylinder", ShapeKind::cylinder},
-        {"torus", ShapeKind::torus}, {"disk", ShapeKind::disk}, {"square", ShapeKind::square},
-        {"teapot", ShapeKind::teapot}, {"tetrahedron", ShapeKind::tetrahedron},
-        {"octahedron", ShapeKind::octahedron}, {"dodecahedron", ShapeKind::dodecahedron},
-        {"icosahedron", ShapeKind::icosahedron}}) {
+  for (const KindDefaults& k : {KindDefaults{"sphere", ShapeKind::sphere},
+                                {"cube", ShapeKind::cube},
+                                {"cone", ShapeKind::cone},
+                                {"cylinder", ShapeKind::cylinder},
+                                {"torus", ShapeKind::torus},
+                                {"disk", ShapeKind::disk},
+                                {"square", ShapeKind::square},
+                                {"teapot", ShapeKind::teapot},
+                                {"tetrahedron", ShapeKind::tetrahedron},
+                                {"octahedron", ShapeKind::octahedron},
+                                {"dodecahedron", ShapeKind::dodecahedron},
+                                {"icosahedron", ShapeKind::icosahedron}}) {
     const Shape shape =
         parse_ok(std::string(R"({"objects": [{"shape": ")") + k.name + R"("}]})").objects[0].shape;
     EXPECT_EQ(shape, default_shape(k.kind)) << k.name;
@@ -245,7 +262,9 @@ TEST(Parse, Meshes) {
 TEST(Parse, TransformStepsKeptInOrder) {
   const auto steps = parse_ok(R"({"objects": [{"shape": "cube", "transform": [
       {"translate": [1, 2, 3]}, {"rotate": [45, 0, 0, 2]}, {"scale": 2}, {"scale": [1, -1, 0.5]},
-      {"matrix": [1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1]}]}]})").objects[0].transform;
+      {"matrix": [1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1]}]}]})")
+                         .objects[0]
+                         .transform;
   ASSERT_EQ(steps.size(), 5u);
   EXPECT_EQ(steps[0].kind, TransformStep::Kind::translate);
   EXPECT_EQ(steps[0].values[2], 3);

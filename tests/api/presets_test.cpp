@@ -1,12 +1,13 @@
 // The embedded presets: listed sorted by name, each a valid scene plus a
 // title and description that preset_scene() strips.
-#include <algorithm>
+#include "api/presets.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "api/embedded.h"
 #include "api/parse.h"
-#include "api/presets.h"
 
 namespace glint {
 namespace {

@@ -1,8 +1,8 @@
 // The model's matrices against hand-computed ones (GL 2.1 §2.11.2, GLU 9.0
 // gluLookAt/gluPerspective) and its defaults against Table 2.10.
-#include <cmath>
-
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "api/scene.h"
 
@@ -63,23 +63,24 @@ TEST(ModelMatrix, RotateMatchesTheSpecFormula) {
   for (int row = 0; row < 3; ++row)
     for (int col = 0; col < 3; ++col) {
       const double skew[3][3] = {{0, -u.z, u.y}, {u.z, 0, -u.x}, {-u.y, u.x, 0}};
-      const double expected =
-          u[row] * u[col] * (1 - c) + (row == col ? c : 0) + s * skew[row][col];
+      const double expected = u[row] * u[col] * (1 - c) + (row == col ? c : 0) + s * skew[row][col];
       EXPECT_NEAR(m[col][row], expected, kEps) << row << "," << col;
     }
 }
 
 TEST(ModelMatrix, StepsPostMultiplyInOrder) {
   // glTranslate(1,0,0); glRotate(90, z): the point is rotated first.
-  const glm::dmat4 a = model_matrix({step(K::translate, {1, 0, 0}), step(K::rotate, {90, 0, 0, 1})});
+  const glm::dmat4 a =
+      model_matrix({step(K::translate, {1, 0, 0}), step(K::rotate, {90, 0, 0, 1})});
   expect_near(a * glm::dvec4(1, 0, 0, 1), {1, 1, 0, 1});
-  const glm::dmat4 b = model_matrix({step(K::rotate, {90, 0, 0, 1}), step(K::translate, {1, 0, 0})});
+  const glm::dmat4 b =
+      model_matrix({step(K::rotate, {90, 0, 0, 1}), step(K::translate, {1, 0, 0})});
   expect_near(b * glm::dvec4(1, 0, 0, 1), {0, 2, 0, 1});
 }
 
 TEST(ModelMatrix, MatrixStepIsColumnMajor) {
-  const glm::dmat4 m = model_matrix(
-      {step(K::matrix, {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1})});
+  const glm::dmat4 m =
+      model_matrix({step(K::matrix, {1, 0, 0, 0, 0, 2, 0, 0, 0, 0, 3, 0, 4, 5, 6, 1})});
   expect_near(m * glm::dvec4(1, 1, 1, 1), {5, 7, 9, 1});
   EXPECT_EQ(m[3][0], 4);  // element 12 is column 3, row 0
 }
@@ -134,9 +135,9 @@ TEST(ProjectionMatrix, PerspectiveIsGluPerspectiveWithAspectWidthOverHeight) {
   glm::dmat4 expected(0.0);
   expected[0][0] = 0.5;  // cot(45°) / aspect 2
   expected[1][1] = 1;
-  expected[2][2] = -2;   // -(3 + 1) / (3 - 1)
+  expected[2][2] = -2;  // -(3 + 1) / (3 - 1)
   expected[2][3] = -1;
-  expected[3][2] = -3;   // -2 * 1 * 3 / (3 - 1)
+  expected[3][2] = -3;  // -2 * 1 * 3 / (3 - 1)
   expect_near(p, expected);
   const glm::dvec4 near_point = p * glm::dvec4(0, 0, -1, 1);
   const glm::dvec4 far_point = p * glm::dvec4(0, 0, -3, 1);

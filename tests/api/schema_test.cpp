@@ -2,15 +2,16 @@
 // example scene validates under both; schema-expressible mistakes are
 // rejected by both; every key the schema lists parses and every key the
 // canonical form writes is in the schema; table defaults are the parser's.
+#include "api/schema.h"
+
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <functional>
 #include <set>
 
-#include <gtest/gtest.h>
-
 #include "api/canonical.h"
 #include "api/presets.h"
-#include "api/schema.h"
 #include "api_test_helpers.h"
 
 namespace glint {
@@ -50,7 +51,8 @@ class MiniValidator {
     static const std::set<std::string> kAnnotations = {
         "$schema", "$id", "title", "description", "default", "x-glName", "$defs"};
     if (kAnnotations.contains(keyword)) return true;
-    if (keyword == "$ref") return valid(value, root_.at(json::json_pointer(arg.get<std::string>().substr(1))));
+    if (keyword == "$ref")
+      return valid(value, root_.at(json::json_pointer(arg.get<std::string>().substr(1))));
     if (keyword == "type") return is_type(value, arg.get<std::string>());
     if (keyword == "enum") return std::find(arg.begin(), arg.end(), value) != arg.end();
     if (keyword == "const") return value == arg;
@@ -130,8 +132,8 @@ TEST(Schema, IsDraft202012WithDefinitions) {
   EXPECT_EQ(schema()["$schema"], "https://json-schema.org/draft/2020-12/schema");
   EXPECT_EQ(schema()["type"], "object");
   EXPECT_EQ(schema()["additionalProperties"], false);
-  for (const char* name : {"color", "camera", "lightModel", "light0", "light", "material",
-                           "object", "transformStep"})
+  for (const char* name :
+       {"color", "camera", "lightModel", "light0", "light", "material", "object", "transformStep"})
     EXPECT_TRUE(schema()["$defs"].contains(name)) << name;
 }
 
@@ -147,25 +149,35 @@ TEST(Schema, AcceptsEverySceneTheParserAccepts) {
 }
 
 TEST(Schema, RejectsWhatTheParserRejects) {
-  for (const char* text : {
-           R"({"widht": 5})", R"({"width": 0})", R"({"width": 1.5})", R"({"samples": 3})",
-           R"({"samples": 16})", R"({"format": "jpg"})", R"({"background": [1, 0]})",
-           R"({"camera": {"fovy": 180}})", R"({"camera": {"eyes": [0, 0, 5]}})",
-           R"({"lightModel": {"twoSide": 1}})", R"({"lights": [{"spotCutoff": 120}]})",
-           R"({"lights": [{"position": [0, 0, 1]}]})", R"({"lights": [{"bogus": 1}]})",
-           R"({"lights": [{},{},{},{},{},{},{},{},{}]})",
-           R"({"materials": {"m": {"shininess": 200}}})", R"({"materials": {"m": {"x": 1}}})",
-           R"({"objects": [{}]})", R"({"objects": [{"shape": "sphear"}]})",
-           R"({"objects": [{"shape": "sphere", "height": 2}]})",
-           R"({"objects": [{"shape": "sphere", "slices": 2}]})",
-           R"({"objects": [{"shape": "torus", "innerRadius": 0}]})",
-           R"({"objects": [{"shape": "mesh"}]})",
-           R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
+  for (const char* text :
+       {R"({"widht": 5})",
+        R"({"width": 0})",
+        R"({"width": 1.5})",
+        R"({"samples": 3})",
+        R"({"samples": 16})",
+        R"({"format": "jpg"})",
+        R"({"background": [1, 0]})",
+        R"({"camera": {"fovy": 180}})",
+        R"({"camera": {"eyes": [0, 0, 5]}})",
+        R"({"lightModel": {"twoSide": 1}})",
+        R"({"lights": [{"spotCutoff": 120}]})",
+        R"({"lights": [{"position": [0, 0, 1]}]})",
+        R"({"lights": [{"bogus": 1}]})",
+        R"({"lights": [{},{},{},{},{},{},{},{},{}]})",
+        R"({"materials": {"m": {"shininess": 200}}})",
+        R"({"materials": {"m": {"x": 1}}})",
+        R"({"objects": [{}]})",
+        R"({"objects": [{"shape": "sphear"}]})",
+        R"({"objects": [{"shape": "sphere", "height": 2}]})",
+        R"({"objects": [{"shape": "sphere", "slices": 2}]})",
+        R"({"objects": [{"shape": "torus", "innerRadius": 0}]})",
+        R"({"objects": [{"shape": "mesh"}]})",
+        R"({"objects": [{"shape": "mesh", "positions": [0, 0, 0, 1, 0, 0, 0, 1, 0],
                             "indices": [0, 1, -2]}]})",
-           R"({"objects": [{"shape": "cube", "material": 3}]})",
-           R"({"objects": [{"shape": "cube", "transform": [{"translate": [1, 2]}]}]})",
-           R"({"objects": [{"shape": "cube", "transform": [{"translate": [1, 2, 3], "scale": 2}]}]})",
-           R"({"objects": [{"shape": "cube", "transform": [{}]}]})"}) {
+        R"({"objects": [{"shape": "cube", "material": 3}]})",
+        R"({"objects": [{"shape": "cube", "transform": [{"translate": [1, 2]}]}]})",
+        R"({"objects": [{"shape": "cube", "transform": [{"translate": [1, 2, 3], "scale": 2}]}]})",
+        R"({"objects": [{"shape": "cube", "transform": [{}]}]})"}) {
     EXPECT_FALSE(test::parse(text).ok()) << text;
     EXPECT_FALSE(schema_accepts(json::parse(text))) << text;
   }
@@ -197,14 +209,18 @@ void expect_each_key_parses(const json& properties,
 TEST(Schema, EveryKeyItListsIsAcceptedByTheParser) {
   const json& defs = schema()["$defs"];
   expect_each_key_parses(schema()["properties"], [](auto& k, auto& v) { return json{{k, v}}; });
-  expect_each_key_parses(defs["camera"]["properties"],
-                         [](auto& k, auto& v) { return json{{"camera", {{k, v}}}}; });
-  expect_each_key_parses(defs["lightModel"]["properties"],
-                         [](auto& k, auto& v) { return json{{"lightModel", {{k, v}}}}; });
-  expect_each_key_parses(defs["light"]["properties"],
-                         [](auto& k, auto& v) { return json{{"lights", {{{k, v}}}}}; });
-  expect_each_key_parses(defs["material"]["properties"],
-                         [](auto& k, auto& v) { return json{{"materials", {{"m", {{k, v}}}}}}; });
+  expect_each_key_parses(defs["camera"]["properties"], [](auto& k, auto& v) {
+    return json{{"camera", {{k, v}}}};
+  });
+  expect_each_key_parses(defs["lightModel"]["properties"], [](auto& k, auto& v) {
+    return json{{"lightModel", {{k, v}}}};
+  });
+  expect_each_key_parses(defs["light"]["properties"], [](auto& k, auto& v) {
+    return json{{"lights", {{{k, v}}}}};
+  });
+  expect_each_key_parses(defs["material"]["properties"], [](auto& k, auto& v) {
+    return json{{"materials", {{"m", {{k, v}}}}}};
+  });
   for (const json& branch : defs["object"]["oneOf"]) {
     const json shape = branch["properties"]["shape"]["const"];
     const json positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
@@ -301,8 +317,8 @@ TEST(ParameterTable, DefaultsAreTheParsersDefaults) {
     std::string pointer = r["pointer"];
     json canonical = lights;
     if (r.contains("shapeType")) {
-      canonical = canonical_json(test::parse_ok(
-          json{{"objects", {{{"shape", r["shapeType"]}}}}}.dump()));
+      canonical =
+          canonical_json(test::parse_ok(json{{"objects", {{{"shape", r["shapeType"]}}}}}.dump()));
     } else if (pointer.starts_with("/materials/")) {
       pointer = "/objects/0/material/" + pointer.substr(std::string("/materials/*/").size());
       canonical = canonical_json(test::parse_ok(R"({"objects": [{"shape": "cube"}]})"));
