@@ -12,6 +12,7 @@ inline constexpr double kMaxShininess = 128;
 inline constexpr double kMaxSpotExponent = 128;
 inline constexpr double kMaxSpotCutoffDeg = 90;  // or exactly 180
 inline constexpr int kMaxTessellation = 1024;    // slices, stacks, sides, rings, loops, subdivisions
+inline constexpr int kMaxGluSlices = 239;        // gluCylinder, gluDisk: GLU's CACHE_SIZE - 1
 
 // Per-server limits, enforced by the validator before any GL work. The
 // renderer reports GL's own limits (GL_MAX_SAMPLES, GL_MAX_RENDERBUFFER_SIZE)

@@ -221,6 +221,14 @@ constexpr Field<Shape> kOuterRadius = {positive("outerRadius", "outer radius"),
 constexpr Field<Shape> kSlices = {count("slices", 3, "subdivisions around the z axis"),
                                   &Shape::slices};
 
+// GLU 9.0 keeps a 240-entry sin/cos cache and cuts gluCylinder and gluDisk
+// at 239 slices whatever it is asked; glint says so instead.
+constexpr Field<Shape> kGluSlices = {
+    {.name = "slices", .type = T::integer,
+     .description = "subdivisions around the z axis (GLU draws at most 239)", .min = 3,
+     .max = kMaxGluSlices},
+    &Shape::slices};
+
 constexpr Field<Shape> kSphere[] = {
     kRadius, kSlices, {count("stacks", 2, "subdivisions along the z axis"), &Shape::stacks}};
 constexpr Field<Shape> kCube[] = {kSize};
@@ -228,7 +236,7 @@ constexpr Field<Shape> kCone[] = {
     {positive("base", "radius of the base (at z = 0)"), &Shape::base}, kHeight, kSlices,
     {count("stacks", 1, "subdivisions along the z axis"), &Shape::stacks}};
 constexpr Field<Shape> kCylinder[] = {
-    kRadius, kHeight, kSlices,
+    kRadius, kHeight, kGluSlices,
     {count("stacks", 1, "subdivisions along the z axis"), &Shape::stacks}};
 constexpr Field<Shape> kTorus[] = {
     {positive("innerRadius", "radius of the tube"), &Shape::inner_radius}, kOuterRadius,
@@ -238,7 +246,7 @@ constexpr Field<Shape> kDisk[] = {
         {{.name = "innerRadius", .type = T::number, .description = "radius of the hole; < outerRadius",
       .min = 0},
      &Shape::inner_radius},
-    kOuterRadius, kSlices, {count("loops", 1, "concentric rings"), &Shape::loops}};
+    kOuterRadius, kGluSlices, {count("loops", 1, "concentric rings"), &Shape::loops}};
 constexpr Field<Shape> kSquare[] = {
         {{.name = "subdivisions", .type = T::int_pair, .description = "[n, m] quads along x and y",
       .min = 1, .max = kMaxTess},

@@ -186,6 +186,10 @@ INSTANTIATE_TEST_SUITE_P(
         Case{R"({"objects": [{"shape": "sphere", "slices": 1025}]})", "/objects/0/slices",
              "out_of_range", "got 1025"},
         // Wrapping 4294967299 to int would give a valid 3: it must not.
+        Case{R"({"objects": [{"shape": "cylinder", "slices": 240}]})", "/objects/0/slices",
+             "out_of_range", "expected integer in [3, 239]"},
+        Case{R"({"objects": [{"shape": "disk", "slices": 240}]})", "/objects/0/slices",
+             "out_of_range", "expected integer in [3, 239]"},
         Case{R"({"objects": [{"shape": "sphere", "slices": 4294967299}]})", "/objects/0/slices",
              "out_of_range", "got 4294967299"},
         Case{R"({"objects": [{"shape": "torus", "innerRadius": 0}]})", "/objects/0/innerRadius",
