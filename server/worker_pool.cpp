@@ -160,12 +160,7 @@ void WorkerPool::run_slot(Slot& slot) {
       serve_job(slot, job);
       if (slot.died) break;
     }
-    bool died = slot.died;
-    stop_worker(slot, died);
-    if (died) {
-      std::lock_guard lock(mutex_);
-      ++restarts_;
-    }
+    stop_worker(slot, slot.died);
   }
 }
 
@@ -265,6 +260,7 @@ std::shared_ptr<WorkerPool::Job> WorkerPool::next_job(Slot& slot) {
     if (stopping_) return nullptr;
     if (idle_worker_gone(slot.fd)) {
       slot.died = true;
+      ++restarts_;
       return nullptr;
     }
     if (!queue_.empty()) {
@@ -282,11 +278,14 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   Clock::time_point started = Clock::now();
   RenderOutcome outcome;
   outcome.queue_ms = ms_between(job.enqueued, started);
+  // Counted before the request is answered, so that /metrics read right
+  // after the answer already shows the restart.
   auto done = [&](RenderOutcome::Status status, std::string error) {
     outcome.status = status;
     outcome.error = std::move(error);
     {
       std::lock_guard lock(mutex_);
+      if (slot.died) ++restarts_;
       slot.busy = false;
       ++slot.renders;
     }
@@ -302,6 +301,7 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
     slot.died = true;
     {
       std::lock_guard lock(mutex_);
+      ++restarts_;
       slot.busy = false;
       queue_.push_front(shared_job);
     }
