@@ -21,6 +21,8 @@ namespace {
 
 using HandlerResponse = httplib::Server::HandlerResponse;
 
+constexpr int kListenBacklog = 1024;  // capped by net.core.somaxconn
+
 // SO_REUSEADDR (a restart may bind over TIME_WAIT) but not SO_REUSEPORT,
 // cpp-httplib's default, with which a second server silently shares the
 // port. TCP_NODELAY: with Nagle on, keep-alive responses wait ~40 ms.
@@ -213,12 +215,13 @@ std::optional<std::string> HttpServer::bind() {
   const ServeOptions& options = service_.options;
   if (options.port == 0) {
     port_ = server_.bind_to_any_port(options.host);
-    if (port_ > 0) return std::nullopt;
   } else if (server_.bind_to_port(options.host, options.port)) {
     port_ = options.port;
-    return std::nullopt;
   }
-  return bind_failure(options.host, options.port);
+  if (port_ <= 0) return bind_failure(options.host, options.port);
+  // listen() again on a listening socket only changes its backlog (Linux).
+  ::listen(server_.listening_socket(), kListenBacklog);
+  return std::nullopt;
 }
 
 bool HttpServer::run() { return server_.listen_after_bind(); }

@@ -13,6 +13,14 @@
 
 namespace glint {
 
+// cpp-httplib's Server, with the listening socket reachable so that its
+// backlog can be raised: 0.11.4 listens with a fixed backlog of 5, and a
+// burst of 32 new connections then sees SYN retries (shared/PLATFORM.md).
+class ListeningServer : public httplib::Server {
+ public:
+  socket_t listening_socket() const { return svr_sock_; }
+};
+
 class HttpServer {
  public:
   explicit HttpServer(Service& service);
@@ -31,7 +39,7 @@ class HttpServer {
   void install_routes();
 
   Service& service_;
-  httplib::Server server_;
+  ListeningServer server_;
   int port_ = 0;
 };
 
