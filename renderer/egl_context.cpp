@@ -5,6 +5,8 @@
 
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <string_view>
 #include <vector>
 
@@ -57,6 +59,28 @@ EGLDeviceEXT find_hardware_device() {
   return EGL_NO_DEVICE_EXT;
 }
 
+// EGL returns the same EGLDisplay for the same platform and native display,
+// and eglTerminate on it destroys every context made on it, not only ours:
+// count the EglContexts per display and terminate with the last one.
+std::mutex display_users_mutex;
+std::map<EGLDisplay, int> display_users;
+
+bool initialize_display(EGLDisplay display) {
+  std::lock_guard<std::mutex> lock(display_users_mutex);
+  EGLint major = 0, minor = 0;
+  if (!eglInitialize(display, &major, &minor)) return false;
+  ++display_users[display];
+  return true;
+}
+
+void release_display(EGLDisplay display) {
+  std::lock_guard<std::mutex> lock(display_users_mutex);
+  if (--display_users[display] == 0) {
+    display_users.erase(display);
+    eglTerminate(display);
+  }
+}
+
 }  // namespace
 
 EglPlatform platform_from_environment(EglPlatform fallback) {
@@ -86,10 +110,12 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
     platform_name_ = "surfaceless";
   }
   if (display == EGL_NO_DISPLAY) throw Error(egl_error_text("eglGetPlatformDisplayEXT"));
-  EGLint major = 0, minor = 0;
-  if (!eglInitialize(display, &major, &minor)) throw Error(egl_error_text("eglInitialize"));
+  if (!initialize_display(display)) throw Error(egl_error_text("eglInitialize"));
   display_ = display;
-  if (!eglBindAPI(EGL_OPENGL_API)) throw Error(egl_error_text("eglBindAPI(EGL_OPENGL_API)"));
+  if (!eglBindAPI(EGL_OPENGL_API)) {
+    release_display(display);
+    throw Error(egl_error_text("eglBindAPI(EGL_OPENGL_API)"));
+  }
 
   const EGLint profile_bit = profile == GlProfile::core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
                                                         : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
@@ -99,7 +125,7 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
   // EGL_KHR_no_config_context: no surface, so no config is needed.
   EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) {
-    eglTerminate(display);
+    release_display(display);
     throw Error(egl_error_text("eglCreateContext (OpenGL 4.5 core)"));
   }
   context_ = context;
@@ -109,7 +135,7 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
 EglContext::~EglContext() {
   eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
   eglDestroyContext(display_, context_);
-  eglTerminate(display_);
+  release_display(display_);
 }
 
 void EglContext::make_current() {
