@@ -1,0 +1,46 @@
+// The exact reference renderer: the ground truth that the GL path's error is
+// measured against (issue 5). On the CPU, in double precision, it casts rays
+// through the GL path's camera at the analytic shapes (and at the triangles
+// of the shapes that are triangles), lights every hit with api/lighting.h's
+// light_point() (the equation the GLSL is tested against) at the exact
+// eye-space position and normal, and supersamples each pixel on a stratified
+// grid for its edges.
+//
+// What "the same as GL" means here:
+// - camera: each sub-sample's ray runs from the near to the far plane through
+//   its window position, unprojected by projection_matrix() and
+//   view_matrix(); pixel (x, y) of the image (top row first) covers window
+//   [x, x+1] x [H-1-y, H-y]; with supersample 1 the ray passes through the
+//   pixel centre, where GL samples;
+// - depth: the nearest hit between the near and far planes wins; on a tie
+//   the object drawn first (GL_LESS);
+// - facing: a hit is a back face when its surface's front normal points away
+//   from the eye (window-space winding for a correctly wound mesh); the
+//   teapot's front is its outside (see renderer/reference_mesh.cpp); back
+//   faces take back_material and -n under lightModel.twoSide;
+// - colour: LitColor::sum(), clamped per sub-sample; the background where
+//   nothing is hit (clamped to [0,1] except for float output, as a clear of
+//   a fixed-point buffer clamps); sub-samples averaged in double; output in
+//   scene.format (8-bit and 16-bit rounded to nearest, as GL's unorm
+//   conversion), so encode_image() takes it unchanged.
+// - shade model: ignored. The reference is the exact per-pixel answer, which
+//   is what every shade model approximates (phong the most closely).
+//
+// Deterministic: every pixel is computed alone, so the bytes do not depend
+// on the thread count. Thread-safe: no state outside the call.
+#pragma once
+
+#include "api/scene.h"
+#include "renderer/renderer.h"
+
+namespace glint {
+
+struct ReferenceOptions {
+  int supersample = 8;  // n x n stratified sub-samples per pixel (n >= 1)
+  int threads = 0;      // 0: std::thread::hardware_concurrency()
+};
+
+// Renders a validated scene.
+Image render_reference(const Scene& scene, const ReferenceOptions& options = {});
+
+}  // namespace glint

@@ -1,0 +1,73 @@
+// Internals of renderer/reference_renderer.cpp: ray-shape intersection in
+// object space, in double precision. Not part of the renderer's interface:
+// include renderer/reference_renderer.h instead.
+//
+// A ray is o + t d with t in [t_min, t_max]; d need not be unit (it is the
+// eye-space ray carried into object space by the inverse modelview, so t is
+// the same parameter in both spaces). Every intersector returns the nearest
+// hit with t in that closed range, or nothing.
+#pragma once
+
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <optional>
+#include <vector>
+
+#include "api/scene.h"
+
+namespace glint::reference_detail {
+
+struct Ray {
+  glm::dvec3 origin{0};     // object space
+  glm::dvec3 direction{0};  // object space, any length
+  double t_min = 0, t_max = 1;
+};
+
+struct Hit {
+  double t = 0;
+  glm::dvec3 position{0};  // object space
+  glm::dvec3 normal{0};    // object space, shading normal (any length)
+  // Object space; decides facing (its side towards the ray is the front).
+  // For analytic shapes the outward surface normal, for triangles the
+  // winding's (b - a) x (c - a), for the teapot its reverse (see
+  // reference_mesh.cpp).
+  glm::dvec3 facing_normal{0};
+};
+
+// The analytic shapes: sphere, square, disk, cylinder, cone, torus.
+bool is_analytic(ShapeKind kind);
+std::optional<Hit> intersect_analytic(const Shape& shape, const Ray& ray);
+
+// The roots of a x^2 + b x + c in ascending order, computed without the
+// cancellation of the schoolbook formula; a == 0 falls back to the linear
+// root. Returns the count (0, 1 or 2).
+int solve_quadratic(double a, double b, double c, double roots[2]);
+
+// Every shape drawn as triangles (cube, the GLUT polyhedra, teapot, mesh):
+// the triangles of tessellate(shape) in double, under a bounding volume
+// hierarchy. Normals are interpolated barycentrically (the vertex normals of
+// the faceted solids are their face normals, so that is exact for them).
+class TriangleMesh {
+ public:
+  explicit TriangleMesh(const Shape& shape);
+  std::optional<Hit> intersect(const Ray& ray) const;
+  std::size_t triangle_count() const { return triangles_.size(); }
+
+ private:
+  struct Triangle {
+    glm::dvec3 a, edge1, edge2;  // a, b - a, c - a
+    glm::dvec3 normal_a, normal_b, normal_c;
+  };
+  struct Node {
+    glm::dvec3 lo, hi;    // bounds
+    std::uint32_t first;  // leaf: first triangle; inner: right child (left is next)
+    std::uint32_t count;  // leaf: triangle count; inner: 0
+  };
+  std::uint32_t build(std::uint32_t first, std::uint32_t count, int depth);
+
+  std::vector<Triangle> triangles_;
+  std::vector<Node> nodes_;
+  bool reversed_winding_ = false;  // the teapot: CW seen from outside
+};
+
+}  // namespace glint::reference_detail
