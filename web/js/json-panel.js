@@ -1,0 +1,94 @@
+// The scene JSON panel: the exact JSON sent (pretty-printed here; the same
+// value is sent), editable, loadable from a file, downloadable, and as a curl
+// command that renders the same image.
+import { h, button, uid } from './widgets.js';
+
+/** A POSIX shell single-quoted string. */
+export const shellQuote = (text) => `'${text.replace(/'/g, `'\\''`)}'`;
+
+export function curlCommand(origin, body) {
+  return `curl -sS -X POST ${shellQuote(origin + '/v1/render')} -H 'Content-Type: application/json' --data-binary ${shellQuote(body)} -o scene.png`;
+}
+
+export class JsonPanel {
+  /** @param app {sceneText(): string, applyText(text): string|null (an error message), origin} */
+  constructor(root, app) {
+    this.root = root;
+    this.app = app;
+    this.dirty = false;
+    const areaId = uid();
+    this.area = h('textarea.scene-json', { id: areaId, spellcheck: false, rows: 18, 'aria-describedby': `${areaId}-status` });
+    this.status = h('p.json-status', { id: `${areaId}-status`, role: 'status' });
+    this.file = h('input', { type: 'file', accept: 'application/json,.json', id: uid(), class: 'visually-hidden' });
+    this.curl = h('textarea.curl', { readOnly: true, rows: 3, id: uid(), 'aria-label': 'curl command', hidden: true });
+    this.apply = button('Apply', () => this.applyEdits(), { title: 'Ctrl+Enter' });
+    this.revert = button('Revert', () => { this.dirty = false; this.refresh(); this.setStatus(''); });
+    this.area.addEventListener('input', () => { this.dirty = true; this.setStatus('Edited: Apply (Ctrl+Enter) to render it.'); });
+    this.area.addEventListener('keydown', (e) => { if (e.key === 'Enter' && (e.ctrlKey || e.metaKey)) { e.preventDefault(); this.applyEdits(); } });
+    this.file.addEventListener('change', () => this.loadFile());
+    root.append(
+      h('label', { for: areaId }, 'The scene sent to POST /v1/render'),
+      this.area, this.status,
+      h('div.button-row', {}, this.apply, this.revert,
+        h('label.button-like', { for: this.file.id, tabIndex: 0,
+          onkeydown: (e) => { if (e.key === 'Enter' || e.key === ' ') { e.preventDefault(); this.file.click(); } } }, 'Load file…'),
+        this.file,
+        button('Download', () => this.download()),
+        button('Copy as curl', () => this.copyCurl())),
+      this.curl);
+  }
+
+  setStatus(text, isError = false) {
+    this.status.textContent = text;
+    this.status.classList.toggle('error', isError);
+  }
+
+  /** Shows the current scene unless the user is editing it. */
+  refresh() {
+    if (this.dirty) return;
+    this.area.value = this.app.sceneText();
+    if (!this.curl.hidden) this.curl.value = curlCommand(this.app.origin, this.app.bodyText());
+  }
+
+  applyEdits() {
+    const error = this.app.applyText(this.area.value);
+    if (error) { this.setStatus(error, true); return; }
+    this.dirty = false;
+    this.setStatus('Applied.');
+    this.refresh();
+  }
+
+  async loadFile() {
+    const file = this.file.files?.[0];
+    if (!file) return;
+    this.area.value = await file.text();
+    this.file.value = '';
+    this.applyEdits();
+  }
+
+  download() {
+    const link = h('a', { href: URL.createObjectURL(new Blob([this.app.sceneText()], { type: 'application/json' })), download: 'scene.json' });
+    document.body.append(link);
+    link.click();
+    link.remove();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  }
+
+  async copyCurl() {
+    const command = curlCommand(this.app.origin, this.app.bodyText());
+    this.curl.hidden = false;
+    this.curl.value = command;
+    try {
+      await navigator.clipboard.writeText(command);
+      this.setStatus('curl command copied to the clipboard.');
+    } catch {
+      this.curl.select();
+      this.setStatus('Select and copy the curl command below.');
+    }
+  }
+
+  /** A malformed_json problem: put the caret at its line and column. */
+  showSyntaxError(problem) {
+    this.setStatus(problem.detail ?? 'Malformed JSON', true);
+  }
+}

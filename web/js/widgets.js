@@ -1,0 +1,243 @@
+// Form controls bound to JSON Pointers in the scene. Every control is
+// labelled, shows its GL name and legal range (from the schema leaf), and owns
+// an error slot where the server's problem for that pointer is shown.
+import { rangeText } from './schema.js';
+import { toRgba, fromRgba, tidy } from './scene.js';
+
+let nextId = 0;
+export const uid = (prefix = 'f') => `${prefix}${++nextId}`;
+
+/** Builds an element: h('div.cls', {attr: v, onclick: f}, ...children). */
+export function h(tag, attrs = {}, ...children) {
+  const [name, ...classes] = tag.split('.');
+  const element = document.createElement(name);
+  if (classes.length) element.className = classes.join(' ');
+  for (const [key, value] of Object.entries(attrs ?? {})) {
+    if (value === undefined || value === null || value === false) continue;
+    if (key.startsWith('on')) element.addEventListener(key.slice(2), value);
+    else if (key === 'dataset') Object.assign(element.dataset, value);
+    else if (key in element && typeof value !== 'string') element[key] = value;
+    else element.setAttribute(key, value === true ? '' : value);
+  }
+  for (const child of children.flat()) {
+    if (child === undefined || child === null || child === false) continue;
+    element.append(child instanceof Node ? child : document.createTextNode(String(child)));
+  }
+  return element;
+}
+
+// Slider travel where the schema gives no bound: the number field beside the
+// slider takes any value; these only say how far the slider itself moves.
+const kSoftSpan = 10;        // positions, directions, ortho extents, attenuation factors
+const kColorTravel = [0, 1]; // colour components (GL clamps the final colour to [0, 1])
+
+export function travel(leaf, value, hint) {
+  let lo = leaf.min, hi = leaf.max;
+  const step = leaf.kind === 'integer' || leaf.itemKind === 'integer' ? 1 : undefined;
+  if (hint === 'color') { lo ??= kColorTravel[0]; hi ??= kColorTravel[1]; }
+  const span = Math.max(kSoftSpan, 2 * Math.abs(Number(value) || 0));
+  if (hint === 'angle') { lo ??= -180; hi ??= 180; }
+  lo ??= hi !== undefined ? Math.min(hi - span, 0) : -span;
+  hi ??= lo >= 0 ? lo + span : span;
+  const width = hi - lo;
+  const resolution = step ?? (width <= 2 ? 0.001 : width <= 20 ? 0.01 : 0.1);
+  if (leaf.minExclusive) lo += resolution;
+  if (leaf.maxExclusive) hi -= resolution;
+  if (typeof value === 'number') { lo = Math.min(lo, value); hi = Math.max(hi, value); }
+  return { lo, hi, step: resolution };
+}
+
+/** The context every control works through: the app supplies it. */
+export class FormContext {
+  constructor({ get, set, remove, rebuild, errorSlots }) {
+    Object.assign(this, { get, set, remove, rebuild, errorSlots });
+    this.refreshers = [];
+  }
+  refreshAll() { for (const refresh of this.refreshers) refresh(); }
+  reset() { this.refreshers = []; this.errorSlots.clear(); }
+}
+
+function head(leaf, id, label, extra = {}) {
+  const gl = extra.glName ?? leaf?.glName;
+  return h('div.field-head', { title: leaf?.description || undefined },
+    h('label', { for: id }, label ?? leaf?.name),
+    gl ? h('code.gl', {}, gl) : null,
+    extra.showRange === false || !leaf ? null : h('span.range', { id: `${id}-range` }, rangeText(leaf)));
+}
+
+/** A field row with its error slot, registered under `pointer`. */
+function fieldRow(ctx, pointer, id, children, focusTarget) {
+  const error = h('p.field-error', { id: `${id}-error`, role: 'alert', hidden: true });
+  const row = h('div.field', { dataset: { pointer } }, ...children, error);
+  ctx.errorSlots.register(pointer, { row, error, focus: () => focusTarget()?.focus() });
+  return row;
+}
+
+/** A slider with its numeric field. get() reads the value, write(v) stores it. */
+export function sliderPair({ id, leaf, label, value, write, hint, rangeHidden }) {
+  const t = travel(leaf, value, hint);
+  const number = h('input.num', { type: 'number', id, step: String(t.step), value: String(value),
+    'aria-describedby': rangeHidden ? undefined : `${id}-range ${id}-error` });
+  if (leaf.min !== undefined && !leaf.alsoAllowed?.length && !leaf.minExclusive) number.min = String(leaf.min);
+  if (leaf.max !== undefined && !leaf.alsoAllowed?.length && !leaf.maxExclusive) number.max = String(leaf.max);
+  const slider = h('input.slider', { type: 'range', min: String(t.lo), max: String(t.hi), step: String(t.step),
+    value: String(value), 'aria-label': `${label} (slider)`, tabIndex: 0 });
+  slider.addEventListener('input', () => {
+    const v = Number(slider.value);
+    number.value = String(v);
+    write(v);
+  });
+  number.addEventListener('input', () => {
+    if (number.value === '' || !Number.isFinite(number.valueAsNumber)) return;
+    const v = number.valueAsNumber;
+    if (v < Number(slider.min)) slider.min = String(v);
+    if (v > Number(slider.max)) slider.max = String(v);
+    slider.value = String(v);
+    write(v);
+  });
+  const set = (v) => {
+    if (document.activeElement === number) return;
+    number.value = String(v);
+    if (v < Number(slider.min)) slider.min = String(v);
+    if (v > Number(slider.max)) slider.max = String(v);
+    slider.value = String(v);
+  };
+  return { element: h('div.pair', {}, slider, number), number, slider, set };
+}
+
+/** A number: a slider and a numeric field. */
+export function numberField(ctx, { pointer, leaf, label, fallback, hint, extra }) {
+  const id = uid();
+  const current = () => ctx.get(pointer) ?? fallback ?? leaf.default ?? leaf.min ?? 0;
+  const pair = sliderPair({ id, leaf, label: label ?? leaf.name, value: current(), hint,
+    write: (v) => ctx.set(pointer, v) });
+  ctx.refreshers.push(() => pair.set(current()));
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), pair.element, extra], () => pair.number);
+}
+
+/** A fixed-length vector, one slider and numeric field per component. */
+export function vectorField(ctx, { pointer, leaf, label, names, fallback, hint }) {
+  const id = uid();
+  const current = () => ctx.get(pointer) ?? fallback ?? leaf.default ?? new Array(leaf.length).fill(0);
+  const pairs = [];
+  const components = (names ?? ['x', 'y', 'z', 'w']).slice(0, leaf.length).map((name, i) => {
+    const componentLeaf = { ...leaf, kind: leaf.itemKind ?? 'number' };
+    const pair = sliderPair({ id: i === 0 ? id : uid(), leaf: componentLeaf, label: `${label ?? leaf.name} ${name}`,
+      value: current()[i], hint: Array.isArray(hint) ? hint[i] : hint, rangeHidden: i !== 0,
+      write: (v) => { const vector = [...current()]; vector[i] = v; ctx.set(pointer, vector); } });
+    pairs.push(pair);
+    const componentLabel = h('label.component', { for: pair.number.id }, name);
+    return h('div.component-row', {}, componentLabel, pair.element);
+  });
+  ctx.refreshers.push(() => current().forEach((v, i) => pairs[i]?.set(v)));
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), ...components], () => pairs[0].number);
+}
+
+const hex = (x) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0');
+
+/** A colour: a swatch (clamped to what a screen shows) and r, g, b, a numbers. */
+export function colorField(ctx, { pointer, leaf, label, fallback, gray }) {
+  const id = uid();
+  const current = () => toRgba(ctx.get(pointer), fallback ?? leaf.default);
+  if (gray) return grayField(ctx, { pointer, leaf, label, id, fallback });
+  const swatch = h('input.swatch', { type: 'color', 'aria-label': `${label ?? leaf.name} (colour picker)` });
+  const numbers = ['r', 'g', 'b', 'a'].map((name, i) => {
+    const input = h('input.num.small', { type: 'number', step: '0.01', id: i === 0 ? id : uid(),
+      'aria-label': `${label ?? leaf.name} ${name}` });
+    input.addEventListener('input', () => {
+      if (!Number.isFinite(input.valueAsNumber)) return;
+      const rgba = current(); rgba[i] = input.valueAsNumber; write(rgba, false);
+    });
+    return h('span.component', {}, h('span.component-name', { 'aria-hidden': 'true' }, name), input);
+  });
+  const inputs = numbers.map((n) => n.querySelector('input'));
+  const show = (rgba, skipNumbers) => {
+    swatch.value = `#${hex(rgba[0])}${hex(rgba[1])}${hex(rgba[2])}`;
+    if (!skipNumbers) inputs.forEach((input, i) => {
+      if (document.activeElement !== input) input.value = String(tidy(rgba[i]));
+    });
+  };
+  const write = (rgba, fromSwatch) => { ctx.set(pointer, fromRgba(rgba)); show(rgba, !fromSwatch); };
+  swatch.addEventListener('input', () => {
+    const v = swatch.value, rgba = current();
+    for (let i = 0; i < 3; i++) rgba[i] = tidy(parseInt(v.slice(1 + 2 * i, 3 + 2 * i), 16) / 255);
+    write(rgba, true);
+  });
+  show(current());
+  ctx.refreshers.push(() => show(current()));
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), h('div.color', {}, swatch, ...numbers)],
+    () => inputs[0]);
+}
+
+/** TW's gray: one number standing for [g, g, g, 1]. */
+function grayField(ctx, { pointer, leaf, label, id, fallback }) {
+  const current = () => {
+    const v = ctx.get(pointer) ?? fallback ?? leaf.default;
+    return typeof v === 'number' ? v : toRgba(v).slice(0, 3).reduce((a, b) => a + b, 0) / 3;
+  };
+  const pair = sliderPair({ id, leaf: { ...leaf, kind: 'number' }, label: label ?? leaf.name,
+    value: tidy(current()), hint: 'color', write: (v) => ctx.set(pointer, v) });
+  ctx.refreshers.push(() => pair.set(tidy(current())));
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), pair.element], () => pair.number);
+}
+
+/** A string enum (or a numeric one such as samples) as a select. */
+export function selectField(ctx, { pointer, leaf, label, options, fallback, inherit, onchange }) {
+  const id = uid();
+  const values = options ?? leaf.enum;
+  const select = h('select', { id, 'aria-describedby': `${id}-error` },
+    inherit ? h('option', { value: '' }, inherit) : null,
+    ...values.map((v) => h('option', { value: String(v) }, String(v))));
+  const current = () => ctx.get(pointer) ?? (inherit ? '' : fallback ?? leaf.default);
+  select.value = String(current());
+  select.addEventListener('change', () => {
+    const raw = select.value;
+    if (onchange) return onchange(raw);
+    if (raw === '' && inherit) ctx.remove(pointer);
+    else ctx.set(pointer, typeof values[0] === 'number' ? Number(raw) : raw);
+  });
+  ctx.refreshers.push(() => { if (document.activeElement !== select) select.value = String(current()); });
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label, { showRange: false }), select], () => select);
+}
+
+export function checkField(ctx, { pointer, leaf, label, fallback }) {
+  const id = uid();
+  const current = () => ctx.get(pointer) ?? fallback ?? leaf.default ?? false;
+  const box = h('input', { type: 'checkbox', id, checked: Boolean(current()), 'aria-describedby': `${id}-error` });
+  box.addEventListener('change', () => ctx.set(pointer, box.checked));
+  ctx.refreshers.push(() => { box.checked = Boolean(current()); });
+  return fieldRow(ctx, pointer, id, [h('div.field-head.check', { title: leaf.description || undefined },
+    box, h('label', { for: id }, label ?? leaf.name), leaf.glName ? h('code.gl', {}, leaf.glName) : null)], () => box);
+}
+
+/** A list of numbers (mesh positions, normals, indices) as text. */
+export function listField(ctx, { pointer, leaf, label }) {
+  const id = uid();
+  const area = h('textarea.list', { id, rows: 2, spellcheck: false, 'aria-describedby': `${id}-range ${id}-error` });
+  const current = () => ctx.get(pointer);
+  const show = () => { if (document.activeElement !== area) area.value = (current() ?? []).join(', '); };
+  area.addEventListener('input', () => {
+    const text = area.value.trim();
+    if (text === '') return ctx.remove(pointer);
+    const numbers = text.split(/[\s,]+/).filter(Boolean).map(Number);
+    if (numbers.every(Number.isFinite)) ctx.set(pointer, numbers);
+  });
+  show();
+  ctx.refreshers.push(show);
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), area], () => area);
+}
+
+/** A group box that errors at or below `pointer` fall back to. */
+export function section(ctx, { pointer, title, open = true, actions = [], className = '' }, ...children) {
+  const error = h('p.field-error', { role: 'alert', hidden: true });
+  const summary = h('summary', {}, h('span.section-title', {}, title));
+  const toolbar = actions.length ? h('div.section-actions', {}, ...actions) : null;
+  const details = h(`details.section${className ? '.' + className : ''}`, { open, dataset: { pointer } },
+    summary, toolbar, error, ...children);
+  if (pointer !== undefined) ctx.errorSlots.register(pointer, { row: details, error, focus: () => summary.focus() });
+  return details;
+}
+
+export function button(label, onclick, attrs = {}) {
+  return h('button', { type: 'button', onclick, ...attrs }, label);
+}
