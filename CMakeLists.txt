@@ -13,6 +13,7 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)  # Debian ships 
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(glm REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)      # its CMake config is broken on Debian 12
+pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
 
@@ -24,6 +25,15 @@ include(cmake/embed.cmake)
 add_subdirectory(api)
 add_subdirectory(renderer)
 add_subdirectory(server)
+
+# Benchmarks (docs/PERFORMANCE.md), where Google Benchmark is installed
+# (Debian libbenchmark-dev).
+find_package(benchmark QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+else()
+  message(STATUS "Google Benchmark not found: bench/ not built")
+endif()
 
 include(CTest)
 if(BUILD_TESTING)

@@ -192,6 +192,7 @@ ParseResult parse_document(const J& document, const Limits& limits) {
   ParseResult result;
   Context ctx(limits, result.problems);
   Scene scene;
+  scene.png_compression = limits.default_png_compression;
   if (!expect_object(ctx, "", document)) return result;
   read_top_level(ctx, result.problems, document, scene);
   check_totals(ctx, result.problems, scene);

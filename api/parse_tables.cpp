@@ -16,6 +16,7 @@ constexpr std::string_view kColorControlNames[] = {"single", "separateSpecular"}
 constexpr std::string_view kSpecularTermNames[] = {"halfVector", "reflection"};
 constexpr std::string_view kImageFormatNames[] = {"png", "png16", "exr"};
 constexpr std::string_view kLightSpaceNames[] = {"world", "eye"};
+constexpr std::string_view kRendererNames[] = {"gl", "reference"};
 constexpr std::string_view kShapeKindNames[] = {
     "sphere", "cube",        "cone",       "cylinder",     "torus",       "disk", "square",
     "teapot", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"};
@@ -40,6 +41,17 @@ constexpr Field<Scene> kSceneFields[] = {
       .description = "png: 8-bit RGBA; png16: 16-bit RGBA; exr: 32-bit float RGBA",
       .enum_values = kImageFormatNames},
      &Scene::format},
+    {{.name = "pngCompression", .type = T::integer,
+      .description = "glint: zlib-style level of the PNG encoder, 0 (none, fastest) to 9 "
+                     "(smallest); the same pixels at every level; default: the server's "
+                     "(--png-compression)",
+      .min = 0, .max = 9},
+     &Scene::png_compression},
+    {{.name = "renderer", .type = T::string,
+      .description = "glint: gl (the OpenGL pipeline) or reference (the exact CPU ray caster in "
+                     "double precision, 8x8 supersampled: the ground truth for error)",
+      .enum_values = kRendererNames},
+     &Scene::renderer},
     {{.name = "shadeModel", .type = T::string, .gl_name = "glShadeModel",
       .description = "flat, smooth (Gouraud) or phong (per fragment); objects may override",
       .enum_values = kShadeModelNames},
@@ -300,6 +312,8 @@ template <>
 std::span<const std::string_view> enum_names<ImageFormat>() { return kImageFormatNames; }
 template <>
 std::span<const std::string_view> enum_names<LightSpace>() { return kLightSpaceNames; }
+template <>
+std::span<const std::string_view> enum_names<RendererKind>() { return kRendererNames; }
 template <>
 std::span<const std::string_view> enum_names<ShapeKind>() { return kShapeKindNames; }
 

@@ -25,6 +25,7 @@ enum class ColorControl { single, separate_specular };
 enum class SpecularTerm { half_vector, reflection };
 enum class ImageFormat { png, png16, exr };
 enum class LightSpace { world, eye };
+enum class RendererKind { gl, reference };  // glint: "reference" is the exact CPU ray caster
 
 struct Camera {
   glm::dvec3 eye{0, 0, 5};
@@ -138,6 +139,8 @@ struct Scene {
   Color background{0, 0, 0, 1};
   int samples = 1;
   ImageFormat format = ImageFormat::png;
+  int png_compression = 1;  // glint: 0..9; absent: Limits::default_png_compression
+  RendererKind renderer = RendererKind::gl;
   ShadeModel shade_model = ShadeModel::smooth;
   Camera camera;
   LightModel light_model;

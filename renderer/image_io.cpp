@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "renderer/error.h"
+#include "renderer/png_encoder.h"
 
 namespace glint {
 namespace {
@@ -20,6 +21,8 @@ std::string_view mime_type(ImageFormat format) {
 }
 
 std::vector<std::uint8_t> encode_image(const Image& image, const EncodeOptions& options) {
+  if (image.format != ImageFormat::exr && options.png_encoder == PngEncoder::libdeflate)
+    return encode_png(image, options.png_compression);
   OIIO::TypeDesc type = OIIO::TypeDesc::UINT8;
   const void* pixels = image.rgba8.data();
   if (image.format == ImageFormat::png16) {

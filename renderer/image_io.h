@@ -12,8 +12,15 @@
 
 namespace glint {
 
+enum class PngEncoder { libdeflate, oiio };
+
 struct EncodeOptions {
-  int png_compression = 6;  // zlib level 0..9
+  // zlib-like level 0 (stored) .. 9. The default is chosen by measurement
+  // (docs/PERFORMANCE.md): level 1 with the Up filter costs a fraction of
+  // OIIO's level 6 for a modestly larger file.
+  int png_compression = kDefaultPngCompression;
+  PngEncoder png_encoder = PngEncoder::libdeflate;  // oiio: for comparison and benchmarks
+  static constexpr int kDefaultPngCompression = 1;
 };
 
 std::vector<std::uint8_t> encode_image(const Image& image, const EncodeOptions& options = {});

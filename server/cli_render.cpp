@@ -22,7 +22,7 @@ struct RenderArgs {
   std::string preset;
   std::string output = "-";
   std::optional<std::string> format;
-  int png_compression = 6;
+  std::optional<int> png_compression;  // overrides the scene's pngCompression
   EglPlatform platform = EglPlatform::automatic;
   bool json = false;  // info only
 };
@@ -152,8 +152,11 @@ int run_render_command(int argc, char** argv) {
       for (const Problem& problem : parsed.problems) std::cerr << "glint: " << to_string(problem) << '\n';
       return 1;
     }
-    Image image = renderer.render(*parsed.scene);
-    if (!write_output(args->output, encode_image(image, {args->png_compression}))) {
+    const Scene& scene = *parsed.scene;
+    Image image = renderer.render(scene);
+    EncodeOptions encode;
+    encode.png_compression = args->png_compression.value_or(scene.png_compression);
+    if (!write_output(args->output, encode_image(image, encode))) {
       std::cerr << "glint: cannot write " << args->output << '\n';
       return 1;
     }

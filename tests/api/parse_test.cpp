@@ -295,3 +295,29 @@ TEST(Parse, EveryExampleAndGoldenSceneParses) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+TEST(ParseExtensions, PngCompressionDefaultsToTheServersLevel) {
+  Limits limits;
+  limits.default_png_compression = 7;
+  EXPECT_EQ(test::parse("{}", limits).scene->png_compression, 7);
+  EXPECT_EQ(test::parse(R"({"pngCompression": 0})", limits).scene->png_compression, 0);
+  const ParseResult bad = test::parse(R"({"pngCompression": 10})");
+  ASSERT_EQ(bad.problems.size(), 1u);
+  EXPECT_EQ(bad.problems[0].pointer, "/pngCompression");
+  EXPECT_EQ(bad.problems[0].code, "out_of_range");
+}
+
+TEST(ParseExtensions, RendererChoosesGlOrReference) {
+  EXPECT_EQ(test::parse_ok("{}").renderer, RendererKind::gl);
+  EXPECT_EQ(test::parse_ok(R"({"renderer": "reference"})").renderer, RendererKind::reference);
+  const ParseResult bad = test::parse(R"({"renderer": "raytracer"})");
+  ASSERT_EQ(bad.problems.size(), 1u);
+  EXPECT_EQ(bad.problems[0].pointer, "/renderer");
+  EXPECT_EQ(bad.problems[0].code, "invalid_value");
+}
+
+}  // namespace
+}  // namespace glint
