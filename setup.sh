@@ -14,7 +14,10 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev
 )
-TEST_PACKAGES=(curl)
+TEST_PACKAGES=(curl chromium)
+# Node.js for the browser tests: Debian's nodejs and npm only where no node is
+# installed (a newer Node with its own npm conflicts with Debian's npm).
+command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)
 
 install_packages() {
   local missing=()
@@ -43,7 +46,10 @@ case "${1:-}" in
   test)
     install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
     build
-    ctest --test-dir build --output-on-failure --timeout 900
+    status=0
+    ctest --test-dir build --output-on-failure --timeout 900 -j2 || status=1
+    GLINT_BIN="$PWD/build/server/glint" tests/web/run.sh || status=1
+    exit $status
     ;;
   *)
     echo "usage: $0 serve [glint serve flags] | test" >&2
