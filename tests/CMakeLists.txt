@@ -2,11 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # One test executable per folder; tests/ mirrors the code.
-function(glint_test_folder name folder)
-  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
-  if(NOT sources)
-    return()
-  endif()
+# Test files that get an executable of their own (see below), not their folder's.
+set(GLINT_OWN_EXECUTABLE ${CMAKE_CURRENT_SOURCE_DIR}/renderer/shapes_test.cpp)
+
+function(glint_test_executable name sources)
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest_main)
   target_compile_options(${name} PRIVATE ${GLINT_WARNINGS})
@@ -15,7 +14,18 @@ function(glint_test_folder name folder)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+function(glint_test_folder name folder)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*.cpp)
+  list(REMOVE_ITEM sources ${GLINT_OWN_EXECUTABLE})
+  if(NOT sources)
+    return()
+  endif()
+  glint_test_executable(${name} "${sources}" ${ARGN})
+endfunction()
+
 glint_test_folder(api_tests api glint_api)
+# Tessellation: ~1,800 parameterized cases, each a CTest process; no GL.
+glint_test_executable(shapes_tests ${CMAKE_CURRENT_SOURCE_DIR}/renderer/shapes_test.cpp glint_shapes)
 glint_test_folder(renderer_tests renderer glint_renderer OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO)
 glint_test_folder(server_tests server glint_server PkgConfig::HTTPLIB)
 
