@@ -80,13 +80,19 @@ std::string to_hex(const std::uint8_t* bytes, std::size_t count) {
   return hex;
 }
 
-std::string image_etag(std::string_view canonical_scene, int png_compression) {
+std::string image_etag(std::string_view canonical_scene) {
   std::string keyed(canonical_scene);
-  keyed += "\npng_compression=" + std::to_string(png_compression);
   keyed += "\nglint=";
   keyed += kVersion;
   auto digest = sha256(keyed);
-  return "\"" + to_hex(digest.data(), 16) + "\"";
+  // Appended, not `"\"" + to_hex(...) + "\""`: GCC 12 at -O2 reports a false
+  // -Wrestrict on operator+(const char*, std::string&&).
+  std::string tag;
+  tag.reserve(34);
+  tag += '"';
+  tag += to_hex(digest.data(), 16);
+  tag += '"';
+  return tag;
 }
 
 bool if_none_match_matches(std::string_view header, std::string_view etag) {

@@ -138,16 +138,16 @@ void HttpServer::install_hooks() {
       if (has_body(req)) close_after(res);
       return HandlerResponse::Handled;
     }
-    bool render_post = route && std::string_view(route->label) == "/v1/render" && req.method == "POST";
-    if (has_body(req) && !render_post) {
-      // Only POST /v1/render reads a body; leave others unread and close.
+    bool body_post = route && route->reads_body && req.method == "POST";
+    if (has_body(req) && !body_post) {
+      // Only POST /v1/render and /v1/compare read a body; leave others unread and close.
       close_after(res);
       if (!route) {
         send_problem(res, problem_for_status(404));
         return HandlerResponse::Handled;
       }
     }
-    if (render_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(service_.options.max_body)) {
+    if (body_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(service_.options.max_body)) {
       ProblemDetails problem = make_problem(413, "body_too_large", "Content Too Large",
                              "the body is " + req.get_header_value("Content-Length") + " bytes; the limit is " +
                                  std::to_string(service_.options.max_body));
@@ -207,6 +207,7 @@ void HttpServer::install_hooks() {
 
 void HttpServer::install_routes() {
   install_render_routes(server_, service_);
+  install_compare_routes(server_, service_);
   install_info_routes(server_, service_);
   install_static_routes(server_, service_);
 }

@@ -65,6 +65,24 @@ Json paths() {
                                 {"content", {{"application/json", {{"schema", ref("Scene")}}}}}},
                                if_none_match}},
                {"responses", image_responses()}}}};
+  paths["/v1/compare"] = {
+      {"post",
+       {{"operationId", "compareScenes"},
+        {"summary", "Render two scenes (or a scene and its reference rendering) and measure their difference"},
+        {"description",
+         "Both scenes are validated, rendered (or found in the cache) and decoded; the metrics are in 8-bit "
+         "units (one level is 1/255) over the four channels RGBA, computed with OpenImageIO's ImageBufAlgo. "
+         "\"b\": \"reference\" means scene a with \"renderer\": \"reference\". Both must have one size."},
+        {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", ref("CompareRequest")}}}}}}},
+        {"responses",
+         {{"200", json_response("the metrics (and the heat map when asked for)", ref("Comparison"))},
+          {"400", problem_response("malformed JSON (with line and column)")},
+          {"413", problem_response("the body is over --max-body")},
+          {"415", problem_response("the body is not application/json")},
+          {"422", problem_response("a scene breaks the contract (pointers under /a and /b), an unknown field, "
+                                   "or the sizes differ (code size_mismatch, pointer /b/width or /b/height)")},
+          {"500", problem_response("an internal fault, such as a render worker crash")},
+          {"503", response_ref("Unavailable")}}}}}};
   paths["/v1/presets"] = get_operation(
       "listPresets", "The built-in scenes",
       {{"200", json_response("name, title and description of each preset", {{"type", "array"}, {"items", ref("PresetInfo")}})}});
@@ -88,6 +106,49 @@ Json paths() {
   paths["/openapi.json"] = get_operation("openapi", "This document",
                                          {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}});
   return paths;
+}
+
+void compare_schemas(Json& schemas) {
+  Json number = {{"type", "number"}};
+  Json rgba = {{"type", "array"}, {"items", number}, {"minItems", 4}, {"maxItems", 4},
+               {"description", "RGBA in 8-bit units"}};
+  schemas["CompareRequest"] = {
+      {"type", "object"},
+      {"required", {"a", "b"}},
+      {"additionalProperties", false},
+      {"properties",
+       {{"a", ref("Scene")},
+        {"b", {{"oneOf", {ref("Scene"), {{"const", "reference"}, {"description", "a, rendered by the reference renderer"}}}}}},
+        {"heatmap", {{"type", "boolean"}, {"default", false},
+                     {"description", "add `heatmap`: a base64 PNG of each pixel's largest channel error"}}}}}};
+  auto described = [&](const char* text) {
+    Json schema = number;
+    schema["description"] = text;
+    return schema;
+  };
+  schemas["Comparison"] = {
+      {"type", "object"},
+      {"required", {"width", "height", "maxError", "meanError", "rmse", "psnr", "fractionOver1", "fractionOver2",
+                    "fractionOver8", "worstPixel"}},
+      {"properties",
+       {{"width", {{"type", "integer"}}},
+        {"height", {{"type", "integer"}}},
+        {"maxError", described("largest absolute difference of any channel")},
+        {"meanError", described("mean absolute difference over every channel of every pixel")},
+        {"rmse", described("root mean square difference over the same")},
+        {"psnr", {{"type", {"number", "null"}}, {"description", "20 log10(255 / rmse) in dB; null when identical"}}},
+        {"fractionOver1", described("fraction of pixels whose largest channel error exceeds 1 level")},
+        {"fractionOver2", described("... exceeds 2 levels")},
+        {"fractionOver8", described("... exceeds 8 levels")},
+        {"worstPixel",
+         {{"type", {"object", "null"}},
+          {"description", "the pixel holding maxError (top row is y = 0); null when identical"},
+          {"properties", {{"x", {{"type", "integer"}}}, {"y", {{"type", "integer"}}}, {"a", rgba}, {"b", rgba}}}}},
+        {"a", {{"type", "object"}, {"properties", {{"triangles", {{"type", "integer"}}}}}}},
+        {"b", {{"type", "object"}, {"properties", {{"triangles", {{"type", "integer"}}}}}}},
+        {"heatmap", {{"type", "string"}, {"contentEncoding", "base64"}, {"contentMediaType", "image/png"},
+                     {"description", "only with heatmap: true. Each pixel's largest channel error through the "
+                                     "inferno colour map: 0 black, 16 levels and more yellow, linear between"}}}}}};
 }
 
 Json problem_schema() {
@@ -125,6 +186,7 @@ Json openapi_document(const Limits& limits, std::int64_t max_body) {
   document["paths"] = paths();
   document["components"]["schemas"]["Scene"] = Json::parse(scene_json_schema(limits).dump());
   document["components"]["schemas"]["Problem"] = problem_schema();
+  compare_schemas(document["components"]["schemas"]);
   document["components"]["schemas"]["PresetInfo"] = {
       {"type", "object"},
       {"properties", {{"name", {{"type", "string"}}}, {"title", {{"type", "string"}}},

@@ -74,6 +74,8 @@ const std::vector<Flag>& flags() {
        integer(&ServeOptions::deadline_ms, 1, 3'600'000)},
       {"http-threads", "HTTP connections served at once (default 128)",
        integer(&ServeOptions::http_threads, 4, 10000)},
+      {"png-compression", "PNG level 0-9 for scenes without pngCompression (default 1)",
+       integer(&ServeOptions::png_compression, 0, 9)},
   };
   return kFlags;
 }

@@ -9,6 +9,8 @@
 #include <string>
 #include <variant>
 
+#include "renderer/image_io.h"
+
 namespace glint {
 
 enum class LogFormat { text, json };
@@ -26,6 +28,9 @@ struct ServeOptions {
   LogFormat log_format = LogFormat::text;
   int deadline_ms = 30'000;
   int http_threads = 128;  // connections served at once; keep >> expected clients
+  // The level an absent pngCompression means (Limits::default_png_compression);
+  // a scene's own pngCompression wins. The CLI's default, so the bytes agree.
+  int png_compression = EncodeOptions::kDefaultPngCompression;
 };
 
 struct OptionsHelp {};  // --help was asked for

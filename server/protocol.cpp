@@ -116,7 +116,6 @@ template <class Io, class Message>
 void visit_render_request(Io& io, Message& m) {
   io.field(m.id);
   io.field(m.scene_text);
-  io.field(m.png_compression);
   io.field(m.deadline_unix_ms);
 }
 

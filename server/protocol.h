@@ -32,8 +32,7 @@ struct Hello {
 
 struct RenderRequest {
   std::uint64_t id = 0;
-  std::string scene_text;  // canonical_text() of a validated scene
-  int png_compression = 6;
+  std::string scene_text;  // canonical_text() of a validated scene (pngCompression resolved)
   std::int64_t deadline_unix_ms = 0;  // the worker skips work already too late
 };
 

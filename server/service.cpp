@@ -8,6 +8,7 @@ Limits Service::limits() const {
   Limits limits;
   limits.max_pixels = options.max_pixels;
   limits.max_triangles = options.max_triangles;
+  limits.default_png_compression = options.png_compression;
   if (std::optional<protocol::Hello> hello = pool ? pool->hello() : std::nullopt) {
     const Limits& gl = hello->gl_limits;
     limits.max_width = std::min(limits.max_width, gl.max_width);

@@ -7,6 +7,7 @@
 
 #include "api/limits.h"
 #include "server/image_cache.h"
+#include "server/image_source.h"
 #include "server/metrics.h"
 #include "server/options.h"
 #include "server/worker_pool.h"
@@ -21,8 +22,8 @@ struct Service {
   std::string web_root;  // absolute, symlinks resolved; empty: no web page
   std::unique_ptr<WorkerPool> pool;  // started once the port is bound
   ImageCache cache;
+  RenderFlights flights;  // renders in flight by ETag (single-flight)
   Metrics metrics;
-  int png_compression = 6;  // EncodeOptions' default: the CLI's bytes
 
   // The validator's limits: the flags, narrowed by what the GL reported.
   Limits limits() const;

@@ -58,7 +58,7 @@ protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
     RenderStats stats;
     Image image = renderer.render(*parsed.scene, &stats);
     Clock::time_point encode_start = Clock::now();
-    response.image = encode_image(image, EncodeOptions{request.png_compression});
+    response.image = encode_image(image, EncodeOptions{parsed.scene->png_compression});
     response.encode_ms = ms_since(encode_start);
     response.triangles = stats.triangles;
     response.render_ms = stats.timings.render_ms;

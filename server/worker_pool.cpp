@@ -71,7 +71,6 @@ RenderOutcome failure(RenderOutcome::Status status, std::string error) {
 
 struct WorkerPool::Job {
   std::string scene_text;
-  int png_compression = 6;
   Clock::time_point enqueued, deadline;
   std::mutex mutex;
   std::condition_variable finished;
@@ -98,11 +97,9 @@ WorkerPool::WorkerPool(WorkerPoolOptions options) : options_(std::move(options))
 
 WorkerPool::~WorkerPool() { shutdown(); }
 
-RenderOutcome WorkerPool::render(std::string scene_text, int png_compression,
-                                 Clock::time_point deadline) {
+RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadline) {
   auto job = std::make_shared<Job>();
   job->scene_text = std::move(scene_text);
-  job->png_compression = png_compression;
   job->enqueued = Clock::now();
   job->deadline = deadline;
   {
@@ -294,7 +291,7 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   if (started >= job.deadline)
     return done(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
 
-  protocol::RenderRequest request{next_id_++, job.scene_text, job.png_compression, to_unix_ms(job.deadline)};
+  protocol::RenderRequest request{next_id_++, job.scene_text, to_unix_ms(job.deadline)};
   if (!protocol::write_frame(slot.fd, protocol::encode(request))) {
     // The worker died while idle, before it took the request: the request
     // goes back to the front of the queue for the replacement (or another).

@@ -55,7 +55,8 @@ class WorkerPool {
   WorkerPool& operator=(const WorkerPool&) = delete;
 
   // Blocks until the scene is rendered or has failed; never throws.
-  RenderOutcome render(std::string scene_text, int png_compression, Clock::time_point deadline);
+  // scene_text: canonical_text() of a validated scene.
+  RenderOutcome render(std::string scene_text, Clock::time_point deadline);
 
   bool ready() const;  // every worker has said hello
   std::optional<protocol::Hello> hello() const;  // the latest successful hello

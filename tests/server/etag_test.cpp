@@ -1,5 +1,7 @@
 #include "server/etag.h"
 
+#include <cctype>
+
 #include <gtest/gtest.h>
 
 namespace glint {
@@ -21,14 +23,15 @@ TEST(Sha256, KnownVectors) {  // FIPS 180-4 examples and padding edges
   EXPECT_EQ(sha256_hex(std::string(64, 'a')), "ffe054fe7ae0cb6dc65c3af9b61d5209f439851db43d0ba5997337df154668eb");
 }
 
-TEST(ImageEtag, StrongQuotedAndKeyedOnSceneAndEncoder) {
-  std::string tag = image_etag("{\"width\":512}", 6);
+TEST(ImageEtag, StrongQuotedAndKeyedOnTheCanonicalScene) {
+  std::string tag = image_etag("{\"width\":512}");
   ASSERT_EQ(tag.size(), 34u);
   EXPECT_EQ(tag.front(), '"');
   EXPECT_EQ(tag.back(), '"');
-  EXPECT_EQ(tag, image_etag("{\"width\":512}", 6));
-  EXPECT_NE(tag, image_etag("{\"width\":513}", 6));
-  EXPECT_NE(tag, image_etag("{\"width\":512}", 1));
+  for (char c : tag.substr(1, 32)) EXPECT_TRUE(std::isxdigit(static_cast<unsigned char>(c)) && !std::isupper(c));
+  EXPECT_EQ(tag, image_etag("{\"width\":512}"));
+  EXPECT_NE(tag, image_etag("{\"width\":513}"));
+  EXPECT_NE(image_etag("{\"pngCompression\":1}"), image_etag("{\"pngCompression\":9}"));
 }
 
 TEST(IfNoneMatch, WeakComparisonListsAndStar) {

@@ -4,12 +4,15 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <fstream>
+#include <map>
 #include <random>
 #include <thread>
 
 #include "api/limits.h"
 #include "api/parse.h"
 #include "api/schema.h"
+#include "renderer/image_io.h"
 #include "http_expect.h"
 #include "server_process.h"
 
@@ -67,6 +70,72 @@ TEST_F(HttpRender, EveryPresetIsByteIdenticalToTheCli) {
     EXPECT_TRUE(read_file(cli_output) == image->body) << "server and CLI bytes differ";
     ::unlink(cli_output.c_str());
   }
+}
+
+// The same scene at pngCompression 1 and 9: the server's bytes are the CLI's
+// at each level, the levels get different ETags and files, and the pixels
+// are the same.
+TEST_F(HttpRender, PngCompressionIsPartOfTheSceneAndOfItsEtag) {
+  auto client = server_->client();
+  const std::string base =
+      R"({"width": 80, "height": 60, "objects": [{"shape": "teapot", "material": {"specular": 0.8, "shininess": 30}}])";
+  struct Answer {
+    std::string etag, body;
+  };
+  std::map<int, Answer> by_level;
+  for (int level : {1, 9}) {
+    SCOPED_TRACE(level);
+    std::string scene = base + R"(, "pngCompression": )" + std::to_string(level) + "}";
+    auto image = post(client, scene);
+    ASSERT_TRUE(image);
+    ASSERT_EQ(image->status, 200) << image->body;
+    std::string stem = "/tmp/glint-level-" + std::to_string(::getpid()) + "-" + std::to_string(level);
+    {
+      std::ofstream(stem + ".json") << scene;
+    }
+    RunResult cli = run_program({kGlintBinary, "render", stem + ".json", "-o", stem + ".png"}, std::chrono::seconds(120));
+    ASSERT_EQ(cli.exit_code, 0) << cli.stderr_text;
+    EXPECT_TRUE(read_file(stem + ".png") == image->body) << "server and CLI bytes differ";
+    ::unlink((stem + ".json").c_str());
+    ::unlink((stem + ".png").c_str());
+    by_level[level] = {image->get_header_value("ETag"), image->body};
+  }
+  // Absent means this server's default, EncodeOptions' (the CLI's) level 1.
+  auto absent = post(client, base + "}");
+  ASSERT_TRUE(absent);
+  EXPECT_EQ(absent->get_header_value("ETag"), by_level[1].etag);
+  EXPECT_TRUE(absent->body == by_level[1].body);
+
+  EXPECT_NE(by_level[1].etag, by_level[9].etag);
+  EXPECT_FALSE(by_level[1].body == by_level[9].body);
+  EXPECT_LT(by_level[9].body.size(), by_level[1].body.size());
+  auto bytes = [](const std::string& body) { return std::vector<std::uint8_t>(body.begin(), body.end()); };
+  DecodedImage one = decode_image(bytes(by_level[1].body)), nine = decode_image(bytes(by_level[9].body));
+  EXPECT_EQ(one.width, 80);
+  EXPECT_EQ(one.channels, 4);
+  EXPECT_TRUE(one.pixels == nine.pixels) << "the level changed the pixels";
+}
+
+// --png-compression sets what an absent pngCompression means: the bytes and
+// ETag are those of the scene that spells the level out.
+TEST_F(HttpRender, PngCompressionFlagIsTheDefaultLevel) {
+  ServerProcess level9({"--workers", "1", "--png-compression", "9"});
+  ASSERT_TRUE(level9.wait_ready()) << level9.stderr_text();
+  auto nine = level9.client();
+  auto absent = post(nine, kSmallScene);
+  std::string explicit_scene = kSmallScene;
+  explicit_scene.insert(explicit_scene.size() - 1, R"(, "pngCompression": 9)");
+  auto spelled = post(nine, explicit_scene);
+  auto client = server_->client();
+  auto on_default_server = post(client, explicit_scene);
+  ASSERT_TRUE(absent && spelled && on_default_server);
+  ASSERT_EQ(absent->status, 200) << absent->body;
+  EXPECT_EQ(absent->get_header_value("ETag"), spelled->get_header_value("ETag"));
+  EXPECT_EQ(absent->get_header_value("ETag"), on_default_server->get_header_value("ETag"));
+  EXPECT_TRUE(absent->body == on_default_server->body);
+  auto at_default = post(client, kSmallScene);
+  ASSERT_TRUE(at_default);
+  EXPECT_NE(at_default->get_header_value("ETag"), absent->get_header_value("ETag"));
 }
 
 TEST_F(HttpRender, GetWithSceneQueryEqualsPost) {
@@ -221,7 +290,7 @@ TEST_F(HttpRender, OpenApiDocumentDescribesEveryRouteWithTheValidatorsSchema) {
   ASSERT_EQ(res->status, 200);
   nlohmann::json document = nlohmann::json::parse(res->body);
   EXPECT_EQ(document["openapi"], "3.1.0");
-  for (const char* path : {"/v1/render", "/v1/presets", "/v1/presets/{name}", "/v1/info", "/healthz", "/readyz",
+  for (const char* path : {"/v1/render", "/v1/compare", "/v1/presets", "/v1/presets/{name}", "/v1/info", "/healthz", "/readyz",
                            "/metrics", "/openapi.json"})
     EXPECT_TRUE(document["paths"].contains(path)) << path;
   EXPECT_TRUE(document["paths"]["/v1/render"].contains("post"));

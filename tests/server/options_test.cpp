@@ -20,6 +20,15 @@ TEST(ServeOptions, DefaultsAreTheIssues) {
   EXPECT_GE(options.workers, 1);  // one per core
   EXPECT_EQ(options.log_format, LogFormat::text);
   EXPECT_GT(options.http_threads, 32);
+  EXPECT_EQ(options.png_compression, EncodeOptions::kDefaultPngCompression);
+}
+
+TEST(ServeOptions, PngCompressionFromFlagOrEnvironmentWithinZeroToNine) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--png-compression", "9"})).png_compression, 9);
+  EXPECT_EQ(std::get<ServeOptions>(parse({}, {{"GLINT_PNG_COMPRESSION", "0"}})).png_compression, 0);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--png-compression=4"}, {{"GLINT_PNG_COMPRESSION", "0"}})).png_compression, 4);
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--png-compression", "10"})));
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--png-compression", "-1"})));
 }
 
 TEST(ServeOptions, FlagsBeatEnvironmentBeatsDefaults) {
@@ -50,7 +59,7 @@ TEST(ServeOptions, MistakesAreMessagesNamingTheFlag) {
 TEST(ServeOptions, UsageNamesEveryFlagAndItsVariable) {
   std::string usage = serve_usage();
   for (const char* name : {"--host", "--port", "--workers", "--queue", "--max-body", "--max-pixels", "--max-triangles",
-                           "--cache-bytes", "--web-root", "--log-format", "--deadline-ms"})
+                           "--cache-bytes", "--web-root", "--log-format", "--deadline-ms", "--png-compression"})
     EXPECT_NE(usage.find(name), std::string::npos) << name;
   EXPECT_NE(usage.find("GLINT_MAX_TRIANGLES"), std::string::npos);
 }

@@ -45,11 +45,10 @@ TEST(Protocol, HelloRoundTrip) {
 }
 
 TEST(Protocol, RenderRequestAndResponseRoundTrip) {
-  RenderRequest request{7, std::string("{\"width\":1}\0tail", 16), 1, 1700000000123};
+  RenderRequest request{7, std::string("{\"width\":1}\0tail", 16), 1700000000123};
   RenderRequest request_back = decode_render_request(encode(request));
   EXPECT_EQ(request_back.id, 7u);
   EXPECT_EQ(request_back.scene_text, request.scene_text);  // embedded NUL survives
-  EXPECT_EQ(request_back.png_compression, 1);
   EXPECT_EQ(request_back.deadline_unix_ms, 1700000000123);
 
   RenderResponse response;

@@ -1,0 +1,151 @@
+#include "server/image_source.h"
+
+#include <cctype>
+
+#include "renderer/image_io.h"
+#include "server/request_context.h"
+#include "server/service.h"
+
+namespace glint {
+
+bool is_json_media_type(std::string value) {
+  value = value.substr(0, value.find(';'));
+  while (!value.empty() && value.back() == ' ') value.pop_back();
+  for (char& c : value) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return value == "application/json" || (value.rfind("application/", 0) == 0 && value.size() > 5 &&
+                                          value.compare(value.size() - 5, 5, "+json") == 0);
+}
+
+std::optional<std::string> read_json_body(const httplib::Request& req, httplib::Response& res,
+                                          const httplib::ContentReader& reader, std::size_t limit) {
+  std::string type = req.get_header_value("Content-Type");
+  if (!is_json_media_type(type)) {
+    send_problem(res, make_problem(415, "unsupported_media_type", "Unsupported Media Type",
+                                   "the body is application/json; got " +
+                                       (type.empty() ? std::string("no Content-Type") : "\"" + type + "\"")));
+    res.set_header("Accept-Post", "application/json");
+    close_after(res);  // the body is left unread
+    return std::nullopt;
+  }
+  std::string body;
+  bool too_large = false;
+  bool read = reader([&](const char* data, std::size_t length) {
+    if (body.size() + length > limit) return !(too_large = true);
+    body.append(data, length);
+    return true;
+  });
+  if (too_large || res.status == 413) {
+    send_problem(res, make_problem(413, "body_too_large", "Content Too Large",
+                                   "the body is over the limit of " + std::to_string(limit) + " bytes"));
+    close_after(res);
+    return std::nullopt;
+  }
+  if (!read) {
+    send_problem(res, make_problem(400, "unreadable_body", "Bad Request", "the request body could not be read"));
+    close_after(res);
+    return std::nullopt;
+  }
+  return body;
+}
+
+std::shared_future<SceneImage> RenderFlights::join(const std::string& key,
+                                                   std::shared_ptr<std::promise<SceneImage>>& lead) {
+  std::lock_guard lock(mutex_);
+  if (auto it = flights_.find(key); it != flights_.end()) return it->second;
+  lead = std::make_shared<std::promise<SceneImage>>();
+  flights_.emplace(key, lead->get_future().share());
+  return {};
+}
+
+void RenderFlights::land(const std::string& key, const std::shared_ptr<std::promise<SceneImage>>& lead,
+                         const SceneImage& result) {
+  std::lock_guard lock(mutex_);
+  flights_.erase(key);  // later requests find the cache (or render again after a failure)
+  lead->set_value(result);
+}
+
+std::size_t RenderFlights::in_flight() const {
+  std::lock_guard lock(mutex_);
+  return flights_.size();
+}
+
+SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, ImageFormat format,
+                        Clock::time_point deadline) {
+  SceneImage result;
+  if (std::shared_ptr<const CachedImage> cached = service.cache.find(etag)) {
+    result.image = std::move(cached);
+    result.source = ImageSourceKind::cache;
+    return result;
+  }
+  std::shared_ptr<std::promise<SceneImage>> lead;
+  std::shared_future<SceneImage> flight = service.flights.join(etag, lead);
+  if (!lead) {
+    Clock::time_point waiting = Clock::now();
+    if (flight.wait_until(deadline) != std::future_status::ready) {
+      result.outcome.status = RenderOutcome::Status::deadline_exceeded;
+      result.outcome.error = "the same scene's render, in flight for another request, did not finish in time";
+      result.source = ImageSourceKind::joined;
+      return result;
+    }
+    result = flight.get();
+    result.source = ImageSourceKind::joined;
+    // This request spent its time waiting, not rendering: count it as queue.
+    result.outcome.queue_ms = std::chrono::duration<double, std::milli>(Clock::now() - waiting).count();
+    result.outcome.render_ms = result.outcome.readback_ms = result.outcome.encode_ms = 0;
+    return result;
+  }
+  try {
+    RenderOutcome outcome = service.pool->render(std::move(canonical), deadline);
+    if (outcome.status == RenderOutcome::Status::ok) {
+      auto image = std::make_shared<CachedImage>();
+      image->bytes = std::move(outcome.image);
+      image->mime_type = std::string(mime_type(format));
+      image->triangles = outcome.triangles;
+      service.cache.insert(etag, image);
+      result.image = std::move(image);
+    }
+    outcome.image.clear();
+    result.outcome = std::move(outcome);
+  } catch (const std::exception& error) {  // never leave the followers waiting
+    result.outcome.status = RenderOutcome::Status::render_failed;
+    result.outcome.error = error.what();
+  }
+  service.flights.land(etag, lead, result);
+  return result;
+}
+
+ProblemDetails problem_for_outcome(const RenderOutcome& outcome, int deadline_ms) {
+  using Status = RenderOutcome::Status;
+  switch (outcome.status) {
+    case Status::queue_full:
+      return make_problem(503, "queue_full", "Render queue full", outcome.error + "; retry shortly", 1);
+    case Status::deadline_exceeded:
+      return make_problem(503, "deadline_exceeded", "Render deadline exceeded",
+                          outcome.error + " (" + std::to_string(deadline_ms) + " ms)", 1);
+    case Status::shutting_down:
+      return make_problem(503, "shutting_down", "Shutting down", outcome.error, 1);
+    case Status::worker_crashed:
+      return make_problem(500, "worker_crashed", "Render worker crashed",
+                          outcome.error + "; the worker was replaced and the server keeps serving");
+    case Status::render_failed:
+    case Status::ok:
+      break;
+  }
+  return make_problem(500, "render_failed", "Render failed", outcome.error);
+}
+
+void record_timings(Service& service, RequestContext& context, const SceneImage& result) {
+  const RenderOutcome& outcome = result.outcome;
+  context.queue_ms += outcome.queue_ms;
+  context.render_ms += outcome.render_ms;
+  context.readback_ms += outcome.readback_ms;
+  context.encode_ms += outcome.encode_ms;
+  if (result.source != ImageSourceKind::render) return;
+  service.metrics.queue.observe(outcome.queue_ms / 1000);
+  if (outcome.status != RenderOutcome::Status::ok) return;
+  service.metrics.render.observe(outcome.render_ms / 1000);
+  service.metrics.readback.observe(outcome.readback_ms / 1000);
+  service.metrics.encode.observe(outcome.encode_ms / 1000);
+}
+
+}  // namespace glint
