@@ -17,6 +17,8 @@ constexpr std::string_view kSpecularTermNames[] = {"halfVector", "reflection"};
 constexpr std::string_view kImageFormatNames[] = {"png", "png16", "exr"};
 constexpr std::string_view kLightSpaceNames[] = {"world", "eye"};
 constexpr std::string_view kRendererNames[] = {"gl", "reference"};
+constexpr std::string_view kDetailNames[] = {"fixed", "auto"};
+constexpr std::string_view kObjectDetailNames[] = {"scene", "fixed", "auto"};
 constexpr std::string_view kShapeKindNames[] = {
     "sphere", "cube",        "cone",       "cylinder",     "torus",       "disk", "square",
     "teapot", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"};
@@ -52,6 +54,18 @@ constexpr Field<Scene> kSceneFields[] = {
                      "double precision, 8x8 supersampled: the ground truth for error)",
       .enum_values = kRendererNames},
      &Scene::renderer},
+    {{.name = "detail", .type = T::string,
+      .description = "glint: the objects' default tessellation: fixed (their slices, stacks, "
+                     "sides, rings, subdivisions) or auto (chosen per object from its projected "
+                     "size so that the geometric error stays under maxPixelError pixels; "
+                     "explicit tessellation parameters on such an object are ignored)",
+      .enum_values = kDetailNames},
+     &Scene::detail},
+    {{.name = "maxPixelError", .type = T::number,
+      .description = "glint: with detail auto, the largest geometric error allowed, in pixels "
+                     "of the image (default 0.5)",
+      .min = 0, .min_exclusive = true},
+     &Scene::max_pixel_error},
     {{.name = "shadeModel", .type = T::string, .gl_name = "glShadeModel",
       .description = "flat, smooth (Gouraud) or phong (per fragment); objects may override",
       .enum_values = kShadeModelNames},
@@ -207,6 +221,12 @@ constexpr Field<Object> kObjectFields[] = {
     {{.name = "shadeModel", .type = T::string, .gl_name = "glShadeModel",
       .description = "default: the scene's", .enum_values = kShadeModelNames},
      &Object::shade_model},
+    {{.name = "detail", .type = T::string,
+      .description = "glint: scene (the scene's detail, the default), fixed or auto; with auto "
+                     "the tessellation parameters are chosen for maxPixelError and any given "
+                     "are ignored",
+      .enum_values = kObjectDetailNames},
+     &Object::detail},
 };
 
 // Shape parameters. Minimums give a real surface: GLUT and GLU accept fewer
@@ -314,6 +334,10 @@ template <>
 std::span<const std::string_view> enum_names<LightSpace>() { return kLightSpaceNames; }
 template <>
 std::span<const std::string_view> enum_names<RendererKind>() { return kRendererNames; }
+template <>
+std::span<const std::string_view> enum_names<Detail>() { return kDetailNames; }
+template <>
+std::span<const std::string_view> enum_names<ObjectDetail>() { return kObjectDetailNames; }
 template <>
 std::span<const std::string_view> enum_names<ShapeKind>() { return kShapeKindNames; }
 

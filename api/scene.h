@@ -26,6 +26,10 @@ enum class SpecularTerm { half_vector, reflection };
 enum class ImageFormat { png, png16, exr };
 enum class LightSpace { world, eye };
 enum class RendererKind { gl, reference };  // glint: "reference" is the exact CPU ray caster
+// glint: tessellation as given (fixed) or chosen from the projected size
+// (automatic, renderer/detail.h). An object's `scene` takes the scene's.
+enum class Detail { fixed, automatic };
+enum class ObjectDetail { scene, fixed, automatic };
 
 struct Camera {
   glm::dvec3 eye{0, 0, 5};
@@ -130,6 +134,7 @@ struct Object {
   Material material;
   Material back_material;  // used for back faces when lightModel.twoSide
   ShadeModel shade_model = ShadeModel::smooth;  // the scene's unless overridden
+  ObjectDetail detail = ObjectDetail::scene;     // glint
 
   friend bool operator==(const Object&, const Object&) = default;
 };
@@ -141,6 +146,8 @@ struct Scene {
   ImageFormat format = ImageFormat::png;
   int png_compression = 1;  // glint: 0..9; absent: Limits::default_png_compression
   RendererKind renderer = RendererKind::gl;
+  Detail detail = Detail::fixed;  // glint: the objects' default
+  double max_pixel_error = 0.5;   // glint: what detail "auto" keeps the geometric error under
   ShadeModel shade_model = ShadeModel::smooth;
   Camera camera;
   LightModel light_model;

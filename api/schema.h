@@ -64,7 +64,8 @@ using Member =
     std::variant<std::monostate, bool T::*, int T::*, double T::*, glm::dvec3 T::*, glm::dvec4 T::*,
                  std::array<int, 2> T::*, std::vector<double> T::*, std::vector<std::uint32_t> T::*,
                  ShadeModel T::*, Projection T::*, ColorControl T::*, SpecularTerm T::*,
-                 ImageFormat T::*, LightSpace T::*, RendererKind T::*>;
+                 ImageFormat T::*, LightSpace T::*, RendererKind T::*, Detail T::*,
+                 ObjectDetail T::*>;
 
 template <class T>
 struct Field {

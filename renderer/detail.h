@@ -1,0 +1,35 @@
+// `"detail": "auto"` (issue 5, item 4): tessellation chosen from an object's
+// projected size, so that the geometric error -- the largest distance between
+// the tessellated surface and the exact one -- stays under the scene's
+// maxPixelError pixels.
+//
+// For a curve of radius r cut into n chords the error is the sagitta
+// r (1 - cos(pi / n)); a surface curved two ways (sphere, torus) gets half the
+// budget for each direction, since the deviations at a quad's centre add.
+// The bound is taken where the object is nearest the eye (its bounding
+// sphere's nearest point, or the near plane), with the modelling matrix's
+// largest stretch (its spectral norm), so it holds over the whole object.
+// Parameters along straight generators (cone and cylinder stacks, disk loops)
+// and flat shapes (square) carry no geometric error: they keep their defaults
+// (a square: 1 x 1). Cube, teapot, the solids and meshes are as given.
+// Counts are capped at kMaxTessellation (kMaxGluSlices for cylinder and disk
+// slices), so the error may exceed the target for an object filling a huge
+// image; the validator's triangle count is the fixed one (see README).
+#pragma once
+
+#include "api/scene.h"
+
+namespace glint {
+
+// The scene with every object of effective detail "auto" given its counts,
+// and every object's detail made explicit (fixed or automatic). Pure.
+Scene resolve_detail(const Scene& scene);
+
+// Pixels per unit of eye-space length at the nearest point of a sphere of
+// eye-space centre `centre` and radius `radius` (the largest of x and y).
+double pixels_per_unit(const Scene& scene, const glm::dvec3& centre, double radius);
+
+// The fewest chords n >= minimum with r (1 - cos(pi / n)) <= error, capped.
+int chords_for(double radius, double error, int minimum, int cap);
+
+}  // namespace glint
