@@ -72,7 +72,7 @@ TEST(Protocol, RenderRequestAndResponseRoundTrip) {
 }
 
 TEST(Protocol, TruncatedOrWrongMessagesThrow) {
-  std::string encoded = encode(RenderRequest{1, "{}", 6, 0});
+  std::string encoded = encode(RenderRequest{1, "{}", 0});
   for (std::size_t cut = 0; cut < encoded.size(); ++cut)
     EXPECT_THROW(decode_render_request(encoded.substr(0, cut)), Error) << "cut at " << cut;
   EXPECT_THROW(decode_render_request(encoded + "x"), Error);  // trailing bytes
@@ -106,7 +106,7 @@ TEST(Protocol, CleanEofIsNoFrameButAShortFrameThrows) {
   }
   {
     SocketPair pair;
-    std::string encoded = encode(RenderRequest{1, "{}", 6, 0});
+    std::string encoded = encode(RenderRequest{1, "{}", 0});
     const char header[4] = {static_cast<char>(encoded.size() + 10), 0, 0, 0};  // promises more than follows
     ASSERT_EQ(::write(pair.fds[0], header, 4), 4);
     ASSERT_EQ(::write(pair.fds[0], encoded.data(), encoded.size()), static_cast<ssize_t>(encoded.size()));
@@ -124,7 +124,7 @@ TEST(Protocol, CleanEofIsNoFrameButAShortFrameThrows) {
 TEST(Protocol, WriteToAClosedPeerReportsFalseWithoutSigpipe) {
   SocketPair pair;
   pair.close_end(1);
-  EXPECT_FALSE(write_frame(pair.fds[0], encode(RenderRequest{1, "{}", 6, 0})));
+  EXPECT_FALSE(write_frame(pair.fds[0], encode(RenderRequest{1, "{}", 0})));
 }
 
 }  // namespace
