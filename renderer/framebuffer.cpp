@@ -75,6 +75,7 @@ const Framebuffer& FramebufferCache::get(const FramebufferSpec& spec) {
     lru_.pop_back();
   }
   lru_.push_front(create(spec));
+  ++creations_;
   return lru_.front();
 }
 

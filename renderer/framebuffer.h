@@ -3,6 +3,7 @@
 // sample count and format (a small LRU), so a repeated request allocates none.
 #pragma once
 
+#include <cstdint>
 #include <list>
 
 #include "api/scene.h"
@@ -36,10 +37,12 @@ class FramebufferCache {
   FramebufferCache& operator=(const FramebufferCache&) = delete;
 
   const Framebuffer& get(const FramebufferSpec& spec);  // throws glint::Error if incomplete
+  std::uint64_t creations() const { return creations_; }
 
  private:
   std::size_t capacity_;
   std::list<Framebuffer> lru_;  // most recent first
+  std::uint64_t creations_ = 0;
 };
 
 }  // namespace glint

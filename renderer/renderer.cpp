@@ -2,16 +2,18 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <string>
 
 #include "api/lighting.h"
+#include "api/parse.h"
+#include "api/presets.h"
 #include "renderer/egl_context.h"
 #include "renderer/error.h"
 #include "renderer/framebuffer.h"
 #include "renderer/gl.h"
 #include "renderer/mesh_cache.h"
 #include "renderer/programs.h"
+#include "renderer/detail.h"
 
 namespace glint {
 
@@ -41,21 +43,28 @@ glm::mat4 to_float(const glm::dmat4& m) { return glm::mat4(m); }
 // Per-draw uniforms that depend on the material: the products of material
 // and light colours, per side (0 front, 1 back), as Mesa forms them.
 struct MaterialUniforms {
-  std::vector<glm::vec3> ambient, diffuse, specular;  // [side * n + i]
+  std::vector<glm::vec3> ambient, diffuse, specular;  // [side * slots + i], unused slots zero
   glm::vec3 scene_color[2];
   float alpha[2], shininess[2];
 };
 
+// `slots`: the program's light slots (the light count, or 8 for an uber program).
 MaterialUniforms material_uniforms(const Scene& scene, const std::vector<EyeLight>& lights,
-                                   const Object& object) {
+                                   const Object& object, int slots) {
   MaterialUniforms u;
+  const auto size = static_cast<std::size_t>(2 * slots);
+  u.ambient.assign(size, glm::vec3(0));
+  u.diffuse.assign(size, glm::vec3(0));
+  u.specular.assign(size, glm::vec3(0));
   const Material* sides[2] = {&object.material, &object.back_material};
   for (int side = 0; side < 2; ++side) {
     const Material& m = *sides[side];
-    for (const EyeLight& light : lights) {
-      u.ambient.emplace_back(glm::dvec3(m.ambient) * glm::dvec3(light.ambient));
-      u.diffuse.emplace_back(glm::dvec3(m.diffuse) * glm::dvec3(light.diffuse));
-      u.specular.emplace_back(glm::dvec3(m.specular) * glm::dvec3(light.specular));
+    for (std::size_t i = 0; i < lights.size(); ++i) {
+      const EyeLight& light = lights[i];
+      const std::size_t slot = static_cast<std::size_t>(side * slots) + i;
+      u.ambient[slot] = glm::dvec3(m.ambient) * glm::dvec3(light.ambient);
+      u.diffuse[slot] = glm::dvec3(m.diffuse) * glm::dvec3(light.diffuse);
+      u.specular[slot] = glm::dvec3(m.specular) * glm::dvec3(light.specular);
     }
     u.scene_color[side] = glm::dvec3(m.emission) + glm::dvec3(m.ambient) * glm::dvec3(scene.light_model.ambient);
     u.alpha[side] = static_cast<float>(m.diffuse.a);
@@ -122,21 +131,25 @@ void set_transform_uniforms(const UniformLocations& at, const glm::dmat4& projec
   glUniformMatrix3fv(at.normal_matrix, 1, GL_FALSE, &normal_matrix[0][0]);
 }
 
-// Reads the (resolved) colour buffer, top row first.
+// Reads the (resolved) colour buffer into the image's own vector and flips
+// it in place, top row first: one allocation per image, not two. A fresh
+// multi-MB vector is fresh pages from the kernel (glibc trims and re-maps
+// large blocks): measured at ~20 ms of page faults for a 1024x1024 readback
+// that takes 0.4 ms into resident memory (docs/PERFORMANCE.md).
 template <typename T>
 std::vector<T> read_pixels(const Framebuffer& fb, GLenum type) {
   const int w = fb.spec.width, h = fb.spec.height;
-  std::vector<T> bottom_up(static_cast<std::size_t>(w) * h * 4);
+  std::vector<T> pixels(static_cast<std::size_t>(w) * h * 4);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fb.read_fbo());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, type, bottom_up.data());
+  glReadPixels(0, 0, w, h, GL_RGBA, type, pixels.data());
   check_gl("glReadPixels");
-  std::vector<T> top_down(bottom_up.size());
   const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h; ++y)
-    std::memcpy(&top_down[static_cast<std::size_t>(y) * row],
-                &bottom_up[static_cast<std::size_t>(h - 1 - y) * row], row * sizeof(T));
-  return top_down;
+  for (int y = 0; y < h / 2; ++y) {
+    T* top = &pixels[static_cast<std::size_t>(y) * row];
+    std::swap_ranges(top, top + row, &pixels[static_cast<std::size_t>(h - 1 - y) * row]);
+  }
+  return pixels;
 }
 
 }  // namespace
@@ -147,9 +160,11 @@ struct Renderer::Impl {
   ProgramCache programs;
   MeshCache meshes;
   FramebufferCache framebuffers;
+  bool uber_shader;
 
   explicit Impl(const RendererOptions& options)
-      : context(platform_from_environment(options.platform), GlProfile::core) {
+      : context(platform_from_environment(options.platform), GlProfile::core),
+        uber_shader(options.uber_shader) {
     info.egl_platform = context.platform_name();
     info.egl_vendor = context.egl_vendor();
     info.egl_version = context.egl_version();
@@ -169,11 +184,15 @@ struct Renderer::Impl {
     const glm::dmat4 view = view_matrix(scene.camera);
     const glm::dmat4 projection = projection_matrix(scene.camera, scene.width, scene.height);
     for (const Object& object : scene.objects) {
-      const Program& program = programs.get(make_program_key(scene, object));
+      const ProgramKey features = make_program_key(scene, object);
+      const Program& program =
+          programs.get(uber_shader ? uber_program_key(features.shade_model) : features);
       glUseProgram(program.id);
+      set_feature_uniforms(program, features);  // uber only
       set_transform_uniforms(program.uniforms, projection, view * model_matrix(object.transform));
       set_light_uniforms(program.uniforms, light_values);
-      set_material_uniforms(program.uniforms, material_uniforms(scene, lights, object));
+      set_material_uniforms(program.uniforms,
+                            material_uniforms(scene, lights, object, program.light_slots));
       const GpuMesh& mesh = meshes.get(object.shape);
       glBindVertexArray(mesh.vertex_array);
       glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
@@ -218,6 +237,39 @@ struct Renderer::Impl {
   }
 };
 
+namespace {
+
+// The scenes warm_up() draws, at the default size, samples 1, PNG. A key
+// is the scene's lights and light model with one object's shade model, so
+// every scene in every shade model covers every key the scene can have.
+std::vector<Scene> warm_up_scenes() {
+  std::vector<Scene> scenes;
+  Scene one_light;  // GL_LIGHT0's default: white, directional from +z
+  one_light.objects.emplace_back();
+  one_light.objects.back().shape = default_shape(ShapeKind::sphere);
+  Scene point_light = one_light;
+  point_light.lights.front().position = glm::dvec4(2, 2, 2, 1);
+  std::vector<Scene> bases = {one_light, point_light};
+  for (const PresetInfo& preset : list_presets()) {
+    ParseResult parsed = parse_scene(*preset_scene(preset.name));
+    if (parsed.scene) bases.push_back(std::move(*parsed.scene));
+  }
+  const Scene defaults;
+  for (Scene scene : bases) {
+    scene.width = defaults.width;
+    scene.height = defaults.height;
+    scene.samples = 1;
+    scene.format = ImageFormat::png;
+    for (ShadeModel shade : {ShadeModel::flat, ShadeModel::smooth, ShadeModel::phong}) {
+      for (Object& object : scene.objects) object.shade_model = shade;
+      scenes.push_back(scene);
+    }
+  }
+  return scenes;
+}
+
+}  // namespace
+
 Renderer::Renderer(const RendererOptions& options) : impl_(std::make_unique<Impl>(options)) {}
 Renderer::~Renderer() = default;
 
@@ -237,7 +289,36 @@ Image Renderer::render(const Scene& scene, RenderStats* stats) {
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};
-  return impl_->render(scene, out);
+  // detail "auto" (renderer/detail.h): counts from the projected size. Only
+  // a scene that asks for it pays for the copy.
+  const bool automatic = scene.detail == Detail::automatic ||
+                         std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
+                           return o.detail == ObjectDetail::automatic;
+                         });
+  return automatic ? impl_->render(resolve_detail(scene), out) : impl_->render(scene, out);
+}
+
+WarmUpStats Renderer::warm_up() {
+  const auto start = Clock::now();
+  const std::uint64_t compiled_before = impl_->programs.compilations();
+  WarmUpStats stats;
+  for (const Scene& scene : warm_up_scenes()) {
+    RenderStats ignored;
+    impl_->render(scene, ignored);
+    ++stats.scenes;
+  }
+  stats.programs = static_cast<int>(impl_->programs.compilations() - compiled_before);
+  stats.elapsed_ms = ms_since(start);
+  return stats;
+}
+
+CacheStats Renderer::cache_stats() const {
+  CacheStats stats;
+  stats.program_compilations = impl_->programs.compilations();
+  stats.programs = impl_->programs.size();
+  stats.mesh_uploads = impl_->meshes.uploads();
+  stats.framebuffer_creations = impl_->framebuffers.creations();
+  return stats;
 }
 
 }  // namespace glint

@@ -20,14 +20,34 @@ struct RendererOptions {
   // else Mesa's surfaceless platform. Overridden by GLINT_EGL_PLATFORM
   // (surfaceless|device) in the environment.
   EglPlatform platform = EglPlatform::automatic;
+  // One uber-shader per shade model, its features uniforms, instead of a
+  // program specialized to each scene's feature key. The same images; for
+  // benchmarks and tests (docs/PERFORMANCE.md).
+  bool uber_shader = false;
+};
+
+// What the renderer's caches have created so far: a repeated request adds
+// nothing to any of these.
+struct CacheStats {
+  std::uint64_t program_compilations = 0;  // programs compiled and linked
+  std::size_t programs = 0;                // held now
+  std::uint64_t mesh_uploads = 0;          // meshes tessellated into new buffers
+  std::uint64_t framebuffer_creations = 0;
+};
+
+// What Renderer::warm_up() did.
+struct WarmUpStats {
+  int scenes = 0;    // drawn
+  int programs = 0;  // compiled by it
+  double elapsed_ms = 0;
 };
 
 struct GlInfo {
   std::string egl_platform;  // "surfaceless" or "device"
   std::string egl_vendor, egl_version;
   std::string gl_vendor, gl_renderer, gl_version, glsl_version;
-  int max_samples = 1;           // GL_MAX_SAMPLES
-  int max_renderbuffer_size = 0; // GL_MAX_RENDERBUFFER_SIZE
+  int max_samples = 1;            // GL_MAX_SAMPLES
+  int max_renderbuffer_size = 0;  // GL_MAX_RENDERBUFFER_SIZE
   int max_viewport_dims[2] = {0, 0};
 };
 
@@ -66,6 +86,16 @@ class Renderer {
   // Renders a validated scene. The format of the returned Image follows
   // scene.format. Throws glint::Error on an environment failure.
   Image render(const Scene& scene, RenderStats* stats = nullptr);
+
+  // Compiles the programs of the common scenes and draws each once (llvmpipe
+  // builds its shader variants at the first draw, not at link time), so
+  // that the first request is not the slow one: flat, smooth and phong with
+  // GL_LIGHT0's default light or one point light, and every preset in each
+  // shade model, drawn at the default size (its framebuffer stays cached).
+  // Call before reporting ready. Throws glint::Error.
+  WarmUpStats warm_up();
+
+  CacheStats cache_stats() const;
 
  private:
   struct Impl;

@@ -21,7 +21,7 @@ out vec3 v_normal_eye;
 // fragment, as GL's colour sum stage does (§3.9).
 SHADE out vec4 v_front_primary;
 SHADE out vec3 v_front_secondary;
-#if TWO_SIDE
+#if BACK_VARYINGS
 SHADE out vec4 v_back_primary;
 SHADE out vec3 v_back_secondary;
 #endif
@@ -40,7 +40,7 @@ void main() {
   LitColor front = light_point(position, n, 0);
   v_front_primary = front.primary;
   v_front_secondary = front.secondary;
-#if TWO_SIDE
+#if BACK_VARYINGS
   LitColor back = light_point(position, -n, 1);
   v_back_primary = back.primary;
   v_back_secondary = back.secondary;

@@ -14,18 +14,34 @@
 // As in Mesa (light.c), the products of material and light colours and the
 // scene colour e_cm + a_cm*a_cs are formed once per draw on the CPU.
 //
-// Compile-time key (prepended by renderer/programs.cpp), so a scene computes
-// only what it needs:
-//   NUM_LIGHTS, kPositional[], kSpot[], kAttenuated[], kHoistedHalf[]
-//   LOCAL_VIEWER, TWO_SIDE, SEPARATE_SPECULAR, REFLECTION_TERM, PER_FRAGMENT, FLAT
+// One source, two builds (renderer/programs.cpp writes the prelude):
+//   specialized: every feature of the key is a constant (`#define
+//     LOCAL_VIEWER false`, `const bool kSpot[2] = bool[](false, true)`,
+//     LIGHT_COUNT = NUM_LIGHTS = the enabled lights), so the compiler unrolls
+//     the loop and folds every `if (FEATURE)` away: a scene computes only what
+//     it needs;
+//   uber: the same names are uniforms (`#define LOCAL_VIEWER u_local_viewer`,
+//     `#define SPOT(i) u_spot[i]`, LIGHT_COUNT = u_light_count, NUM_LIGHTS = 8
+//     slots), every branch live: one program per shade model serves any scene.
+// Features, as the key names them:
+//   LIGHT_COUNT, POSITIONAL(i), SPOT(i), ATTENUATED(i), HOISTED_HALF(i),
+//   LOCAL_VIEWER, TWO_SIDE, SEPARATE_SPECULAR, REFLECTION_TERM
+// Structural in both builds (they change the interface between the stages):
+//   NUM_LIGHTS (array sizes), PER_FRAGMENT, FLAT, BACK_VARYINGS (a back colour
+//   is interpolated: two-sided specialized programs, and every uber program).
 
+// No light arrays without lights (GLSL has no zero-sized arrays); the uber
+// build always has its 8 slots.
 #if NUM_LIGHTS > 0
 uniform vec3 u_light_position[NUM_LIGHTS];   // eye space: point (already divided by w) or unit direction
 uniform vec3 u_light_attenuation[NUM_LIGHTS];  // k0, k1, k2
 uniform vec3 u_spot_direction[NUM_LIGHTS];     // eye space, unit
 uniform float u_spot_cos_cutoff[NUM_LIGHTS];
 uniform float u_spot_exponent[NUM_LIGHTS];
-uniform vec3 u_half_vector[NUM_LIGHTS];  // unit; used where kHoistedHalf (directional, infinite viewer)
+// A directional light seen by an infinite viewer has a constant half vector,
+// h = normalize(VP + (0,0,1)): formed once per frame on the CPU (the seed's
+// §4.4, "the computation can be done only once"), in both builds.
+uniform vec3 u_half_vector[NUM_LIGHTS];  // unit; used where HOISTED_HALF(i)
 // Per side (0 front, 1 back): material x light colour products.
 uniform vec3 u_ambient_product[2 * NUM_LIGHTS];
 uniform vec3 u_diffuse_product[2 * NUM_LIGHTS];
@@ -41,10 +57,21 @@ float power(float x, float e) {
   return e == 0.0 ? 1.0 : pow(x, e);
 }
 
+// |v| without float32 overflow or underflow: length() squares the
+// components, so |v| ~ 1e30 gave Inf and |v| ~ 1e-30 gave 0. Outside
+// [1e-18, 1e18] the vector is first divided by its largest component (the
+// better-conditioned form); inside, the plain length(), bit for bit as before.
+float safe_length(vec3 v) {
+  float len = length(v);
+  if (len > 1e-18 && len < 1e18) return len;
+  float m = max(max(abs(v.x), abs(v.y)), abs(v.z));
+  return m > 0.0 ? m * length(v / m) : 0.0;
+}
+
 // Unit vector, or zero for a zero-length input (a degenerate normal lights
 // nothing instead of turning the pixel into NaN).
 vec3 safe_normalize(vec3 v) {
-  float len = length(v);
+  float len = safe_length(v);
   return len > 0.0 ? v / len : vec3(0.0);
 }
 
@@ -61,14 +88,13 @@ float spot_factor(int i, vec3 light_dir) {
 }
 
 float specular_term(int i, vec3 n, vec3 light_dir, vec3 view_dir, float shininess) {
-#if REFLECTION_TERM
-  // The lecture's (r.v)^s, r the reflection of the incoming light about n.
-  vec3 r = reflect(-light_dir, n);
-  return power(max(dot(r, view_dir), 0.0), shininess);
-#else
-  vec3 h = kHoistedHalf[i] ? u_half_vector[i] : safe_normalize(light_dir + view_dir);
+  if (REFLECTION_TERM) {
+    // The lecture's (r.v)^s, r the reflection of the incoming light about n.
+    vec3 r = reflect(-light_dir, n);
+    return power(max(dot(r, view_dir), 0.0), shininess);
+  }
+  vec3 h = HOISTED_HALF(i) ? u_half_vector[i] : safe_normalize(light_dir + view_dir);
   return power(max(dot(n, h), 0.0), shininess);
-#endif
 }
 #endif  // NUM_LIGHTS > 0
 
@@ -82,36 +108,32 @@ struct LitColor {
 LitColor light_point(vec3 position, vec3 n, int side) {
   vec3 primary = u_scene_color[side];
   vec3 secondary = vec3(0.0);
-#if LOCAL_VIEWER
-  vec3 view_dir = safe_normalize(-position);
-#else
-  vec3 view_dir = vec3(0.0, 0.0, 1.0);
-#endif
+  vec3 view_dir = LOCAL_VIEWER ? safe_normalize(-position) : vec3(0.0, 0.0, 1.0);
 #if NUM_LIGHTS > 0
-  for (int i = 0; i < NUM_LIGHTS; ++i) {
+  for (int i = 0; i < LIGHT_COUNT; ++i) {
     vec3 light_dir = u_light_position[i];
     float factor = 1.0;
-    if (kPositional[i]) {
+    if (POSITIONAL(i)) {
       vec3 to_light = u_light_position[i] - position;
-      float d = length(to_light);
+      float d = safe_length(to_light);  // a light at w ~ 1e-30 is ~1e30 away
       // A light exactly on the surface (d = 0) has no direction: light it
       // from the normal, so the diffuse term is full and finite.
       light_dir = d > 0.0 ? to_light / d : n;
-      if (kAttenuated[i]) factor = attenuation(i, d);
+      if (ATTENUATED(i)) factor = attenuation(i, d);
     }
-    if (kSpot[i]) factor *= spot_factor(i, light_dir);
+    if (SPOT(i)) factor *= spot_factor(i, light_dir);
     int slot = side * NUM_LIGHTS + i;
     float n_dot_l = dot(n, light_dir);
     vec3 lit = u_ambient_product[slot] + max(n_dot_l, 0.0) * u_diffuse_product[slot];
     vec3 specular = n_dot_l > 0.0  // the specular gate f_i
         ? specular_term(i, n, light_dir, view_dir, u_shininess[side]) * u_specular_product[slot]
         : vec3(0.0);
-#if SEPARATE_SPECULAR
-    primary += factor * lit;
-    secondary += factor * specular;
-#else
-    primary += factor * (lit + specular);
-#endif
+    if (SEPARATE_SPECULAR) {
+      primary += factor * lit;
+      secondary += factor * specular;
+    } else {
+      primary += factor * (lit + specular);
+    }
   }
 #endif
   return LitColor(vec4(clamp(primary, 0.0, 1.0), clamp(u_alpha[side], 0.0, 1.0)),

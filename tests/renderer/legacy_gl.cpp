@@ -9,12 +9,14 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <glm/gtc/type_ptr.hpp>
 #include <string>
 
 #include "renderer/error.h"
+#include "renderer/mesh_cache.h"
 #include "renderer/shapes.h"
 
 namespace glint::test {
@@ -108,11 +110,38 @@ void set_material(GLenum face, const Material& material, bool avoid_zero_shinine
               shininess == 0 && avoid_zero_shininess ? kShininessZeroWorkaround : shininess);
 }
 
-// The object's triangles as client-side arrays: the very floats glint
-// uploads into its buffers.
-void draw_object(const Object& object, const glm::dmat4& view, bool avoid_zero_shininess) {
-  const MeshData mesh = tessellate(object.shape);
-  if (mesh.indices.empty()) return;
+}  // namespace
+
+LegacyRenderer::LegacyRenderer(EglPlatform platform)
+    : context_(platform, GlProfile::compatibility) {}
+
+// The very floats glint uploads into its buffers (renderer/mesh_cache.cpp).
+const LegacyRenderer::Buffers& LegacyRenderer::buffers(const Shape& shape) {
+  const std::string key = shape_cache_key(shape);
+  if (auto found = meshes_.find(key); found != meshes_.end()) return found->second;
+  const MeshData mesh = tessellate(shape);
+  Buffers b;
+  b.index_count = static_cast<int>(mesh.indices.size());
+  const std::size_t positions = mesh.positions.size() * sizeof(float);
+  const std::size_t normals = mesh.normals.size() * sizeof(float);
+  b.normals_offset = positions;
+  glGenBuffers(1, &b.vertices);
+  glGenBuffers(1, &b.indices);
+  glBindBuffer(GL_ARRAY_BUFFER, b.vertices);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(positions + normals), nullptr, GL_STATIC_DRAW);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(positions), mesh.positions.data());
+  glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(positions), static_cast<GLsizeiptr>(normals),
+                  mesh.normals.data());
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, b.indices);
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(mesh.indices.size() * sizeof(std::uint32_t)),
+               mesh.indices.data(), GL_STATIC_DRAW);
+  check("buffers");
+  return meshes_.emplace(key, b).first->second;
+}
+
+void LegacyRenderer::draw_object(const Object& object, const glm::dmat4& view, bool avoid_zero_shininess) {
+  const Buffers& mesh = buffers(object.shape);
+  if (mesh.index_count == 0) return;
   glMatrixMode(GL_MODELVIEW);
   const glm::dmat4 modelview =
       view * model_matrix(object.transform);  // as glint forms it, in double
@@ -120,16 +149,12 @@ void draw_object(const Object& object, const glm::dmat4& view, bool avoid_zero_s
   set_material(GL_FRONT, object.material, avoid_zero_shininess);
   set_material(GL_BACK, object.back_material, avoid_zero_shininess);
   glShadeModel(object.shade_model == ShadeModel::flat ? GL_FLAT : GL_SMOOTH);
-  glVertexPointer(3, GL_FLOAT, 0, mesh.positions.data());
-  glNormalPointer(GL_FLOAT, 0, mesh.normals.data());
-  glDrawElements(GL_TRIANGLES, static_cast<GLsizei>(mesh.indices.size()), GL_UNSIGNED_INT,
-                 mesh.indices.data());
+  glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices);
+  glVertexPointer(3, GL_FLOAT, 0, nullptr);
+  glNormalPointer(GL_FLOAT, 0, reinterpret_cast<const void*>(mesh.normals_offset));
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices);
+  glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
 }
-
-}  // namespace
-
-LegacyRenderer::LegacyRenderer(EglPlatform platform)
-    : context_(platform, GlProfile::compatibility) {}
 
 LegacyRenderer::~LegacyRenderer() {
   if (fbo_ == 0) return;
@@ -141,6 +166,10 @@ LegacyRenderer::~LegacyRenderer() {
   glDeleteFramebuffers(1, &fbo_);
   glDeleteRenderbuffers(1, &color_rb_);
   glDeleteRenderbuffers(1, &depth_rb_);
+  for (const auto& [key, mesh] : meshes_) {
+    glDeleteBuffers(1, &mesh.vertices);
+    glDeleteBuffers(1, &mesh.indices);
+  }
 }
 
 std::string LegacyRenderer::description() {
@@ -175,7 +204,12 @@ void LegacyRenderer::resize(int width, int height) {
   check("resize");
 }
 
-std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene) {
+std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene, RenderTimings* timings) {
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point t) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
+  };
+  auto start = Clock::now();
   context_.make_current();  // glint's Renderer makes its own context current on each render
   resize(scene.width, scene.height);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
@@ -211,6 +245,8 @@ std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene) {
   for (const Object& object : scene.objects) draw_object(object, view, avoid_zero_shininess);
   glFinish();
   check("draw");
+  if (timings) timings->render_ms = ms_since(start);
+  start = Clock::now();
 
   const int w = scene.width, h = scene.height;
   const std::size_t row = static_cast<std::size_t>(w) * 4;
@@ -222,6 +258,7 @@ std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene) {
   for (int y = 0; y < h; ++y)
     std::memcpy(&top_down[static_cast<std::size_t>(y) * row],
                 &bottom_up[static_cast<std::size_t>(h - 1 - y) * row], row);
+  if (timings) timings->readback_ms = ms_since(start);
   return top_down;
 }
 

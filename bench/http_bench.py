@@ -1,0 +1,183 @@
+#!/usr/bin/env python3
+"""End-to-end benchmark of `glint serve` on loopback (docs/PERFORMANCE.md).
+
+Starts the real server binary with --workers 1 and 2 (image cache off, so
+every request renders), and measures, for 256^2, 512^2 and 1024^2 images of
+bench/scenes/sphere-64x32-1light.json:
+  - latency: sequential POST /v1/render on one keep-alive connection, median
+    and p90, against the same scene rendered and encoded in-process
+    (glint_bench's pipeline/sphere-64x32-1light/<size>, run in this same
+    invocation): overhead = HTTP median / in-process median;
+  - throughput: images/s with several concurrent keep-alive clients for a
+    fixed time, 1 and 2 workers, and their ratio.
+
+Python 3 standard library only; 127.0.0.1 only; every wait bounded.
+
+  python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40]
+"""
+import argparse
+import http.client
+import json
+import os
+import re
+import statistics
+import subprocess
+import sys
+import threading
+import time
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SCENE_FILE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
+SIZES = (256, 512, 1024)
+
+
+def scene_body(size):
+    with open(SCENE_FILE) as f:
+        scene = json.load(f)
+    scene["width"] = scene["height"] = size
+    return json.dumps(scene).encode()
+
+
+class Server:
+    """`glint serve` on a free loopback port; stopped with SIGTERM, bounded."""
+
+    def __init__(self, glint, workers):
+        self.process = subprocess.Popen(
+            [glint, "serve", "--host", "127.0.0.1", "--port", "0", "--workers", str(workers),
+             "--cache-bytes", "0", "--queue", "256"],
+            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        self.port = None
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline:
+            line = self.process.stdout.readline()
+            if not line:
+                break
+            match = re.search(r"listening on http://127\.0\.0\.1:(\d+)", line)
+            if match:
+                self.port = int(match.group(1))
+                break
+        if self.port is None:
+            self.stop()
+            sys.exit("http_bench: glint serve did not report its port")
+
+    def stop(self):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=15)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait(timeout=5)
+
+
+def post(connection, body):
+    connection.request("POST", "/v1/render", body=body, headers={"Content-Type": "application/json"})
+    response = connection.getresponse()
+    data = response.read()
+    return response.status, data
+
+
+def wait_ready(port, body):
+    """Until a render succeeds (the workers are up), at most 60 s."""
+    deadline = time.monotonic() + 60
+    while time.monotonic() < deadline:
+        try:
+            connection = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
+            status, _ = post(connection, body)
+            connection.close()
+            if status == 200:
+                return
+        except OSError:
+            pass
+        time.sleep(0.2)
+    sys.exit("http_bench: the server never answered 200")
+
+
+def latency(port, body, requests):
+    connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+    for _ in range(3):  # every worker's programs, meshes and framebuffer made
+        post(connection, body)
+    times = []
+    for _ in range(requests):
+        start = time.perf_counter()
+        status, _ = post(connection, body)
+        times.append((time.perf_counter() - start) * 1000)
+        if status != 200:
+            sys.exit(f"http_bench: status {status}")
+    connection.close()
+    times.sort()
+    return statistics.median(times), times[int(0.9 * (len(times) - 1))]
+
+
+def throughput(port, body, clients, seconds):
+    counts, errors = [0] * clients, [0] * clients
+    stop_at = time.monotonic() + seconds
+
+    def client(i):
+        connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
+        while time.monotonic() < stop_at:
+            status, _ = post(connection, body)
+            if status == 200:
+                counts[i] += 1
+            else:
+                errors[i] += 1
+        connection.close()
+
+    threads = [threading.Thread(target=client, args=(i,)) for i in range(clients)]
+    start = time.monotonic()
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(timeout=seconds + 120)
+    elapsed = time.monotonic() - start
+    return sum(counts) / elapsed, sum(errors)
+
+
+def in_process(bench):
+    """Median render+readback+encode of the same scenes, from glint_bench."""
+    output = subprocess.run(
+        [bench, "--benchmark_filter=^pipeline/sphere-64x32-1light/", "--benchmark_format=json",
+         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True).stdout
+    results = {}
+    for b in json.loads(output)["benchmarks"]:
+        results[int(b["name"].split("/")[2])] = b["total_ms"]
+    return results
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--build", default=os.path.join(SOURCE, "build-perf"), help="the CMake build folder")
+    parser.add_argument("--seconds", type=float, default=5, help="throughput: seconds per measurement")
+    parser.add_argument("--requests", type=int, default=40, help="latency: sequential requests per size")
+    parser.add_argument("--clients", type=int, default=4, help="throughput: concurrent connections")
+    args = parser.parse_args()
+    glint = os.path.join(args.build, "server", "glint")
+    bench = os.path.join(args.build, "bench", "glint_bench")
+
+    results = {}
+    for workers in (1, 2):
+        server = Server(glint, workers)
+        try:
+            wait_ready(server.port, scene_body(256))
+            for size in SIZES:
+                body = scene_body(size)
+                med, p90 = latency(server.port, body, args.requests)
+                rate, errors = throughput(server.port, body, args.clients, args.seconds)
+                results[(workers, size)] = (med, p90, rate, errors)
+                print(f"workers={workers} {size}^2: latency median {med:.2f} ms p90 {p90:.2f} ms, "
+                      f"{rate:.1f} images/s ({errors} errors)", flush=True)
+        finally:
+            server.stop()
+    local = in_process(bench)
+
+    print("\n| size | in-process render+encode ms | HTTP latency ms (1 worker) | overhead | "
+          "images/s, 1 worker | images/s, 2 workers | 2w / 1w |")
+    print("|---|---|---|---|---|---|---|")
+    for size in SIZES:
+        med1, _, rate1, _ = results[(1, size)]
+        _, _, rate2, _ = results[(2, size)]
+        print(f"| {size}² | {local[size]:.2f} | {med1:.2f} | {med1 / local[size]:.2f} | "
+              f"{rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} |")
+
+
+if __name__ == "__main__":
+    main()
