@@ -1,0 +1,100 @@
+# glint as identical, stateless replicas. Each pod: one `glint serve` with
+# GLINT_WORKERS render worker processes, non-root, read-only root filesystem.
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: glint
+  labels:
+    app.kubernetes.io/name: glint
+spec:
+  replicas: 3
+  selector:
+    matchLabels:
+      app.kubernetes.io/name: glint
+  strategy:
+    type: RollingUpdate
+    rollingUpdate:
+      maxSurge: 1
+      maxUnavailable: 0
+  template:
+    metadata:
+      labels:
+        app.kubernetes.io/name: glint
+    spec:
+      # Longer than glint's deadline (--deadline-ms, 30 s): on SIGTERM glint
+      # stops accepting and finishes what is in flight.
+      terminationGracePeriodSeconds: 45
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        seccompProfile:
+          type: RuntimeDefault
+      topologySpreadConstraints:
+        - maxSkew: 1
+          topologyKey: kubernetes.io/hostname
+          whenUnsatisfiable: ScheduleAnyway
+          labelSelector:
+            matchLabels:
+              app.kubernetes.io/name: glint
+      containers:
+        - name: glint
+          image: glint:local  # docker build -f docker/Dockerfile -t <registry>/glint:<tag> .
+          imagePullPolicy: IfNotPresent
+          args: ["serve", "--host", "0.0.0.0"]
+          ports:
+            - name: http
+              containerPort: 8080
+          env:
+            # Say it: inside a container glint would count the node's cores,
+            # not this pod's CPU limit. One worker per CPU of the limit.
+            - name: GLINT_WORKERS
+              value: "2"
+            - name: GLINT_PORT
+              value: "8080"
+            - name: GLINT_LOG_FORMAT
+              value: json
+          resources:
+            # An idle process with an llvmpipe EGL display is ~200 MB RSS, and
+            # there are 1 + GLINT_WORKERS of them; a 4096x4096 float render
+            # needs a few hundred MB more in its worker.
+            requests:
+              cpu: "1"
+              memory: 768Mi
+            limits:
+              cpu: "2"
+              memory: 2Gi
+          # Ready: every render worker is up (503 until then, and while the
+          # queue drains at shutdown). Alive: the HTTP server answers.
+          startupProbe:
+            httpGet: {path: /healthz, port: http}
+            periodSeconds: 2
+            failureThreshold: 30
+          readinessProbe:
+            httpGet: {path: /readyz, port: http}
+            periodSeconds: 5
+            timeoutSeconds: 2
+            failureThreshold: 2
+          livenessProbe:
+            httpGet: {path: /healthz, port: http}
+            periodSeconds: 10
+            timeoutSeconds: 3
+            failureThreshold: 3
+          lifecycle:
+            # Leave time for the Service's endpoints to drop this pod before
+            # glint gets SIGTERM and stops accepting.
+            preStop:
+              exec:
+                command: ["sleep", "5"]
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities:
+              drop: [ALL]
+          volumeMounts:
+            - name: tmp  # MESA_SHADER_CACHE_DIR=/tmp/mesa-shader-cache
+              mountPath: /tmp
+      volumes:
+        - name: tmp
+          emptyDir:
+            sizeLimit: 256Mi
