@@ -14,6 +14,7 @@
 #include "renderer/mesh_cache.h"
 #include "renderer/programs.h"
 #include "renderer/detail.h"
+#include "renderer/reference_renderer.h"
 
 namespace glint {
 
@@ -289,6 +290,13 @@ Image Renderer::render(const Scene& scene, RenderStats* stats) {
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};
+  if (scene.renderer == RendererKind::reference) {
+    // The exact CPU ray caster: no GL, the same Image.
+    const auto start = std::chrono::steady_clock::now();
+    Image image = render_reference(scene);
+    out.timings.render_ms = ms_since(start);
+    return image;
+  }
   // detail "auto" (renderer/detail.h): counts from the projected size. Only
   // a scene that asks for it pays for the copy.
   const bool automatic = scene.detail == Detail::automatic ||
