@@ -39,3 +39,8 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
 endif()
+
+# The speed-accuracy sweep (README "The measured trade"): no extra dependency.
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/sweep/CMakeLists.txt)
+  add_subdirectory(bench/sweep)
+endif()

@@ -1,0 +1,460 @@
+// glint_sweep (issue 5, item 3): the speed-accuracy trade, measured.
+//
+// On four canonical scenes it sweeps shade model x tessellation (fixed levels
+// and detail "auto" at maxPixelError 0.5 and 0.25) x samples x image size,
+// and for every setting records the median in-process time of Renderer::render
+// (render + readback) and of render + encode, the triangle count, and the
+// error against the exact reference renderer (supersample 8, rendered once per
+// scene and size). Writes, under --out:
+//   sweep.csv   one row per setting (pareto = 1 on its scene+size's front)
+//   front.csv   the Pareto-optimal rows, per scene+size, by time
+//   summary.md  per scene+size: the front as a table, and auto's distance to it
+// bench/sweep/pareto.gp plots sweep.csv and front.csv into pareto.png.
+//
+// The front minimises (render + readback time, mean error). "Distance" of a
+// point from the front is given two ways: time_gap = its time over the time of
+// the fastest front point at least as accurate (1 = nothing faster is as
+// good), and err_gap = its mean error over the smallest front error at no
+// more time (1 = nothing as fast is more accurate). A point on the front has
+// both equal to 1.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "api/parse.h"
+#include "api/presets.h"
+#include "renderer/image_io.h"
+#include "renderer/reference_renderer.h"
+#include "renderer/renderer.h"
+
+namespace {
+
+using json = nlohmann::json;
+using Clock = std::chrono::steady_clock;
+
+double ms_since(Clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+}
+
+double median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// ---- the canonical scenes -------------------------------------------------
+
+// How a scene's tessellation is set to fixed level n (8..128).
+enum class Tessellate { sphere, torus, square };
+
+struct CanonicalScene {
+  std::string name;
+  json document;  // without size, samples, shade model, detail
+  Tessellate tessellate;
+  std::vector<int> levels;  // fixed levels swept
+};
+
+json sphere_highlight() {
+  return json::parse(R"({
+    "camera": {"eye": [0, 0, 5], "fovy": 40},
+    "lights": [{"position": [2, 2, 3, 1], "diffuse": 1, "specular": 1}],
+    "objects": [{"shape": "sphere",
+                 "material": {"color": [0.8, 0.3, 0.2], "specular": 1, "shininess": 128}}]
+  })");
+}
+
+// One spotlight on a square that fills the view: at 1x1 its vertices are
+// unlit, so Gouraud needs subdivisions where phong does not.
+json spotlight_square() {
+  return json::parse(R"({
+    "camera": {"eye": [0, 0, 6], "fovy": 30},
+    "lightModel": {"ambient": 0.1},
+    "lights": [{"position": [0, 0, 1.5, 1], "spotDirection": [0, 0, -1], "spotCutoff": 25,
+                "spotExponent": 4, "diffuse": 0.9, "specular": 0.3}],
+    "objects": [{"shape": "square",
+                 "material": {"color": 0.8, "specular": 0.3, "shininess": 20},
+                 "transform": [{"translate": [-1.6, -1.6, 0]}, {"scale": [3.2, 3.2, 1]}]}]
+  })");
+}
+
+json teddy_bear() {
+  auto preset = glint::preset_scene("teddy-bear");
+  if (!preset) throw std::runtime_error("no teddy-bear preset");
+  return *preset;
+}
+
+// Two directional, two point, two attenuated point and two (attenuated) spot
+// lights on a tilted torus.
+json torus_eight_lights() {
+  return json::parse(R"({
+    "camera": {"eye": [0, 0, 4.5], "fovy": 45},
+    "lights": [
+      {"position": [1, 1, 1, 0], "diffuse": [0.4, 0.1, 0.1], "specular": 0.3},
+      {"position": [-1, 0.5, 0.5, 0], "diffuse": [0.1, 0.3, 0.1], "specular": 0.2},
+      {"position": [2, 2, 2, 1], "diffuse": [0.2, 0.2, 0.5], "specular": 0.5},
+      {"position": [-2, -1, 3, 1], "diffuse": [0.3, 0.3, 0.1], "specular": 0.2},
+      {"position": [0, 2, 1, 1], "diffuse": 0.6, "specular": 0.6,
+       "constantAttenuation": 1, "linearAttenuation": 0.2, "quadraticAttenuation": 0.05},
+      {"position": [1, -2, 1, 1], "diffuse": [0.5, 0.2, 0.4], "specular": 0.4,
+       "constantAttenuation": 0.5, "linearAttenuation": 0.1, "quadraticAttenuation": 0.1},
+      {"position": [0, 0, 4, 1], "spotDirection": [0, 0, -1], "spotCutoff": 20, "spotExponent": 8,
+       "diffuse": [0.5, 0.5, 0.3], "specular": [0.5, 0.5, 0.3]},
+      {"position": [3, 0, 2, 1], "spotDirection": [-3, 0, -2], "spotCutoff": 30, "spotExponent": 2,
+       "diffuse": [0.2, 0.5, 0.5], "specular": [0.2, 0.5, 0.5],
+       "constantAttenuation": 1, "linearAttenuation": 0.05}
+    ],
+    "objects": [{"shape": "torus", "innerRadius": 0.3, "outerRadius": 1,
+                 "material": {"color": 0.7, "specular": 0.8, "shininess": 30},
+                 "transform": [{"rotate": [30, 1, 0, 0]}]}]
+  })");
+}
+
+std::vector<CanonicalScene> canonical_scenes() {
+  const std::vector<int> curved = {8, 16, 32, 64, 128};
+  return {{"sphere", sphere_highlight(), Tessellate::sphere, curved},
+          {"spotlight", spotlight_square(), Tessellate::square, {1, 4, 16, 64, 128}},
+          {"teddy", teddy_bear(), Tessellate::sphere, curved},
+          {"torus8", torus_eight_lights(), Tessellate::torus, curved}};
+}
+
+// ---- one setting ----------------------------------------------------------
+
+struct Setting {
+  std::string shade;  // flat, smooth, phong
+  int level = 0;      // fixed: n; auto: 0
+  double max_pixel_error = 0;  // auto only
+  int samples = 1;
+  int size = 128;
+
+  bool automatic() const { return level == 0; }
+};
+
+std::string tess_label(const CanonicalScene& scene, const Setting& s) {
+  if (s.automatic()) {
+    std::ostringstream out;
+    out << "auto-" << s.max_pixel_error;
+    return out.str();
+  }
+  const int n = s.level;
+  switch (scene.tessellate) {
+    case Tessellate::sphere:
+      return std::to_string(n) + "x" + std::to_string(n / 2);
+    case Tessellate::torus:
+      return std::to_string(n / 2) + "x" + std::to_string(n);  // sides x rings
+    case Tessellate::square:
+      return std::to_string(n) + "x" + std::to_string(n);
+  }
+  return "?";
+}
+
+json with_size(json document, int size) {
+  document["width"] = size;
+  document["height"] = size;
+  return document;
+}
+
+json setting_document(const CanonicalScene& scene, const Setting& s) {
+  json document = with_size(scene.document, s.size);
+  document["samples"] = s.samples;
+  document["shadeModel"] = s.shade;
+  if (s.automatic()) {
+    document["detail"] = "auto";
+    document["maxPixelError"] = s.max_pixel_error;
+  }
+  for (json& object : document["objects"]) {
+    object.erase("shadeModel");  // the sweep's shade model for every object
+    if (s.automatic()) continue;
+    switch (scene.tessellate) {
+      case Tessellate::sphere:
+        object["slices"] = s.level;
+        object["stacks"] = s.level / 2;
+        break;
+      case Tessellate::torus:
+        object["rings"] = s.level;
+        object["sides"] = s.level / 2;
+        break;
+      case Tessellate::square:
+        object["subdivisions"] = {s.level, s.level};
+        break;
+    }
+  }
+  return document;
+}
+
+glint::Scene parse(const json& document, const glint::Limits& limits) {
+  glint::ParseResult result = glint::parse_scene(document, limits);
+  if (!result.ok()) {
+    std::string message = "invalid sweep scene:";
+    for (const auto& problem : result.problems) message += "\n  " + glint::to_string(problem);
+    throw std::runtime_error(message);
+  }
+  return *result.scene;
+}
+
+// ---- error against the reference -----------------------------------------
+
+struct Error {
+  double max = 0, mean = 0, frac_over_2 = 0;  // 8-bit levels over RGB
+};
+
+Error image_error(const glint::Image& image, const glint::Image& reference) {
+  if (image.width != reference.width || image.height != reference.height ||
+      image.rgba8.size() != reference.rgba8.size())
+    throw std::runtime_error("image and reference differ in size");
+  Error error;
+  double sum = 0;
+  std::size_t over = 0;
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
+  for (std::size_t p = 0; p < pixels; ++p) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int{image.rgba8[4 * p + c]} - int{reference.rgba8[4 * p + c]});
+      worst = std::max(worst, d);
+      sum += d;
+    }
+    error.max = std::max<double>(error.max, worst);
+    over += worst > 2;
+  }
+  error.mean = sum / (3.0 * static_cast<double>(pixels));
+  error.frac_over_2 = static_cast<double>(over) / static_cast<double>(pixels);
+  return error;
+}
+
+// ---- results and the front ------------------------------------------------
+
+struct Row {
+  std::string scene, shade, tess;
+  int size = 0, samples = 0, level = 0;
+  bool automatic = false;
+  std::int64_t triangles = 0;
+  double gl_ms = 0;           // median of stats.timings render + readback
+  double call_ms = 0;         // median wall time of Renderer::render()
+  double call_encode_ms = 0;  // median of render() + encode_image() (PNG)
+  Error error;
+  bool pareto = false;
+  double time_gap = 1, err_gap = 1;
+};
+
+bool dominates(const Row& a, const Row& b) {
+  return a.call_ms <= b.call_ms && a.error.mean <= b.error.mean &&
+         (a.call_ms < b.call_ms || a.error.mean < b.error.mean);
+}
+
+// Marks the front of one scene+size and every row's gaps to it.
+void mark_front(std::vector<Row*>& group) {
+  for (Row* row : group) {
+    row->pareto = std::none_of(group.begin(), group.end(),
+                               [&](const Row* other) { return dominates(*other, *row); });
+  }
+  for (Row* row : group) {
+    double fastest_as_good = std::numeric_limits<double>::infinity();
+    double best_as_fast = std::numeric_limits<double>::infinity();
+    for (const Row* front : group) {
+      if (!front->pareto) continue;
+      if (front->error.mean <= row->error.mean) fastest_as_good = std::min(fastest_as_good, front->call_ms);
+      if (front->call_ms <= row->call_ms) best_as_fast = std::min(best_as_fast, front->error.mean);
+    }
+    row->time_gap = row->call_ms / fastest_as_good;
+    row->err_gap = best_as_fast > 0 ? row->error.mean / best_as_fast : 1;
+  }
+}
+
+void write_csv(const std::filesystem::path& path, const std::vector<const Row*>& rows) {
+  std::ofstream out(path);
+  out << "scene,size,samples,shade,tess,level,auto,triangles,gl_ms,call_ms,call_encode_ms,"
+         "max_err,mean_err,frac_over_2,pareto,time_gap,err_gap\n";
+  char line[512];
+  for (const Row* r : rows) {
+    std::snprintf(line, sizeof line,
+                  "%s,%d,%d,%s,%s,%d,%d,%lld,%.3f,%.3f,%.3f,%.0f,%.4f,%.5f,%d,%.3f,%.3f\n",
+                  r->scene.c_str(), r->size, r->samples, r->shade.c_str(), r->tess.c_str(), r->level,
+                  r->automatic ? 1 : 0, static_cast<long long>(r->triangles), r->gl_ms, r->call_ms,
+                  r->call_encode_ms, r->error.max, r->error.mean, r->error.frac_over_2,
+                  r->pareto ? 1 : 0, r->time_gap, r->err_gap);
+    out << line;
+  }
+}
+
+void write_summary(const std::filesystem::path& path,
+                   const std::map<std::pair<std::string, int>, std::vector<Row*>>& groups,
+                   const std::vector<std::string>& order) {
+  std::ofstream out(path);
+  char line[512];
+  for (const std::string& scene : order) {
+    for (const auto& [key, group] : groups) {
+      if (key.first != scene) continue;
+      std::vector<const Row*> front;
+      for (const Row* r : group)
+        if (r->pareto) front.push_back(r);
+      std::sort(front.begin(), front.end(),
+                [](const Row* a, const Row* b) { return a->call_ms < b->call_ms; });
+      const double fastest = front.empty() ? 1 : front.front()->call_ms;
+      out << "#### " << scene << ", " << key.second << "x" << key.second << "\n\n"
+          << "| setting | triangles | time (ms) | × fastest | mean / max error | > 2 levels |\n"
+          << "|---|---|---|---|---|---|\n";
+      for (const Row* r : front) {
+        std::snprintf(line, sizeof line, "| %s %s, %d× | %lld | %.2f | %.2f | %.3f / %.0f | %.2f %% |\n",
+                      r->shade.c_str(), r->tess.c_str(), r->samples,
+                      static_cast<long long>(r->triangles), r->call_ms, r->call_ms / fastest,
+                      r->error.mean, r->error.max, 100 * r->error.frac_over_2);
+        out << line;
+      }
+      out << "\nauto:\n\n";
+      for (const Row* r : group) {
+        if (!r->automatic) continue;
+        std::snprintf(line, sizeof line,
+                      "- %s %s, %d×: %.2f ms, mean %.3f, %lld triangles: %s (time gap %.2f, "
+                      "error gap %.2f)\n",
+                      r->shade.c_str(), r->tess.c_str(), r->samples, r->call_ms, r->error.mean,
+                      static_cast<long long>(r->triangles), r->pareto ? "on the front" : "off",
+                      r->time_gap, r->err_gap);
+        out << line;
+      }
+      out << "\n";
+    }
+  }
+}
+
+struct Options {
+  std::filesystem::path out = "docs/sweep";
+  int runs = 15;
+  int ref_supersample = 8;
+  bool large = false;  // adds 512x512
+  std::vector<std::string> only;  // scene names; empty: all
+};
+
+Options parse_options(int argc, char** argv) {
+  Options options;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw std::runtime_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--out") {
+      options.out = value();
+    } else if (arg == "--runs") {
+      options.runs = std::max(1, std::stoi(value()));
+    } else if (arg == "--ref-supersample") {
+      options.ref_supersample = std::max(1, std::stoi(value()));
+    } else if (arg == "--large") {
+      options.large = true;
+    } else if (arg == "--scene") {
+      options.only.push_back(value());
+    } else {
+      std::cerr << "usage: glint_sweep [--out DIR] [--runs N] [--ref-supersample N] [--large] "
+                   "[--scene sphere|spotlight|teddy|torus8]...\n";
+      std::exit(arg == "--help" ? 0 : 2);
+    }
+  }
+  return options;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const Options options = parse_options(argc, argv);
+  std::filesystem::create_directories(options.out);
+  const auto start = Clock::now();
+
+  glint::Renderer renderer;
+  const glint::Limits limits = renderer.gl_limits();
+  std::cerr << "glint_sweep: " << renderer.info().gl_renderer << ", max samples "
+            << renderer.info().max_samples << ", " << options.runs << " runs per setting\n";
+
+  std::vector<int> sizes = {128, 256};
+  if (options.large) sizes.push_back(512);
+  const std::vector<std::string> shades = {"flat", "smooth", "phong"};
+  const std::vector<int> sample_counts = {1, 4};
+  const std::vector<double> auto_errors = {0.5, 0.25};
+
+  std::vector<Row> rows;
+  std::vector<std::string> order;
+  for (const CanonicalScene& scene : canonical_scenes()) {
+    if (!options.only.empty() &&
+        std::find(options.only.begin(), options.only.end(), scene.name) == options.only.end())
+      continue;
+    order.push_back(scene.name);
+    for (const int size : sizes) {
+      // The reference, once per scene and size (shade model, tessellation and
+      // samples do not change it).
+      const auto ref_start = Clock::now();
+      const glint::Image reference = glint::render_reference(
+          parse(with_size(scene.document, size), limits), {.supersample = options.ref_supersample});
+      std::cerr << scene.name << " " << size << ": reference in " << ms_since(ref_start) << " ms\n";
+
+      std::vector<Setting> settings;
+      for (const std::string& shade : shades)
+        for (const int samples : sample_counts) {
+          for (const int level : scene.levels) settings.push_back({shade, level, 0, samples, size});
+          for (const double e : auto_errors) settings.push_back({shade, 0, e, samples, size});
+        }
+      for (const Setting& s : settings) {
+        const glint::Scene parsed = parse(setting_document(scene, s), limits);
+        glint::RenderStats stats;
+        glint::Image image = renderer.render(parsed, &stats);  // warm: programs, meshes
+        std::vector<double> gl, call, call_encode;
+        for (int run = 0; run < options.runs; ++run) {
+          const auto t0 = Clock::now();
+          image = renderer.render(parsed, &stats);
+          const double render_ms = ms_since(t0);
+          const auto t1 = Clock::now();
+          const std::vector<std::uint8_t> png = glint::encode_image(image);
+          const double encode_ms = ms_since(t1);
+          if (png.empty()) throw std::runtime_error("empty PNG");
+          gl.push_back(stats.timings.render_ms + stats.timings.readback_ms);
+          call.push_back(render_ms);
+          call_encode.push_back(render_ms + encode_ms);
+        }
+        Row row;
+        row.scene = scene.name;
+        row.shade = s.shade;
+        row.tess = tess_label(scene, s);
+        row.size = size;
+        row.samples = s.samples;
+        row.level = s.level;
+        row.automatic = s.automatic();
+        row.triangles = stats.triangles;
+        row.gl_ms = median(gl);
+        row.call_ms = median(call);
+        row.call_encode_ms = median(call_encode);
+        row.error = image_error(image, reference);
+        rows.push_back(row);
+      }
+    }
+  }
+
+  std::map<std::pair<std::string, int>, std::vector<Row*>> groups;
+  for (Row& row : rows) groups[{row.scene, row.size}].push_back(&row);
+  for (auto& [key, group] : groups) mark_front(group);
+
+  std::vector<const Row*> all, front;
+  for (const Row& row : rows) all.push_back(&row);
+  for (const auto& [key, group] : groups)
+    for (const Row* row : group)
+      if (row->pareto) front.push_back(row);
+  std::stable_sort(front.begin(), front.end(), [](const Row* a, const Row* b) {
+    return std::tie(a->scene, a->size, a->call_ms) < std::tie(b->scene, b->size, b->call_ms);
+  });
+  write_csv(options.out / "sweep.csv", all);
+  write_csv(options.out / "front.csv", front);
+  write_summary(options.out / "summary.md", groups, order);
+  std::cerr << "glint_sweep: " << rows.size() << " settings in " << ms_since(start) / 1000
+            << " s; wrote " << (options.out / "sweep.csv").string() << ", front.csv, summary.md\n";
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "glint_sweep: " << e.what() << "\n";
+  return 1;
+}
