@@ -14,7 +14,7 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev
 )
-TEST_PACKAGES=(curl chromium)
+TEST_PACKAGES=(curl chromium nginx python3)
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is
 # installed (a newer Node with its own npm conflicts with Debian's npm).
 command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)
@@ -49,6 +49,7 @@ case "${1:-}" in
     status=0
     ctest --test-dir build --output-on-failure --timeout 900 -j2 || status=1
     GLINT_BIN="$PWD/build/server/glint" tests/web/run.sh || status=1
+    GLINT_BIN="$PWD/build/server/glint" tests/deploy/scale_out_test.sh || status=1
     exit $status
     ;;
   *)

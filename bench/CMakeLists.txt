@@ -13,3 +13,8 @@ target_compile_definitions(glint_bench PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURC
 add_executable(glint_first_request first_request.cpp)
 target_link_libraries(glint_first_request PRIVATE glint_renderer)
 target_compile_options(glint_first_request PRIVATE ${GLINT_WARNINGS})
+
+# glint_encode_bench: PNG encoders and levels, side by side (docs/PERFORMANCE.md).
+add_executable(glint_encode_bench encode_bench.cpp)
+target_link_libraries(glint_encode_bench PRIVATE glint_renderer benchmark::benchmark)
+target_compile_options(glint_encode_bench PRIVATE ${GLINT_WARNINGS})

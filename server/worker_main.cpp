@@ -5,6 +5,9 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
+#include <malloc.h>
+#include <string_view>
 #include <cstdio>
 #include <exception>
 #include <limits>
@@ -85,11 +88,22 @@ int run_worker_command(int /*argc*/, char** /*argv*/) {
   // connections, other workers' sockets) is not ours to hold open.
   close_range(kWorkerFd + 1, ~0U, 0);
 
+  // Keep freed image buffers instead of returning them to the kernel: at
+  // 1024x1024 a fresh mmap per request cost ~40 ms of page faults
+  // (docs/PERFORMANCE.md).
+  mallopt(M_MMAP_THRESHOLD, 128 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+
   protocol::Hello hello;
   hello.pid = getpid();
   std::unique_ptr<Renderer> renderer;
   try {
     renderer = std::make_unique<Renderer>();
+    // Compile and first-draw the common programs before reporting ready, so
+    // the first request is not the slow one (docs/PERFORMANCE.md: 192 ms
+    // cold, 12 ms warm). GLINT_WARM_UP=0 skips it.
+    const char* warm = std::getenv("GLINT_WARM_UP");
+    if (warm == nullptr || std::string_view(warm) != "0") renderer->warm_up();
     hello.ok = true;
     hello.gl = renderer->info();
     hello.gl_limits = renderer->gl_limits();
