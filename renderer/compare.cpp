@@ -37,16 +37,22 @@ OIIO::ImageBufAlgo::CompareResults compare(const OIIO::ImageBuf& a, const OIIO::
                                            double warn_levels) {
   OIIO::ImageBufAlgo::CompareResults result =
       OIIO::ImageBufAlgo::compare(a, b, threshold(fail_levels), threshold(warn_levels));
-  if (result.error) throw Error("compare: " + a.geterror() + b.geterror());
+  // OIIO 2.4 also sets result.error when pixels exceed the failure
+  // threshold, which is data here, not a fault: only a buffer error throws.
+  if (a.has_error() || b.has_error()) throw Error("compare: " + a.geterror() + b.geterror());
   return result;
 }
+
+// A float in [0,1] as 8-bit levels, rounded to 1e-4 of a level: float
+// images carry ~6e-8 relative error (51/255 reads back as 51.000005), and
+// 8-bit inputs must give integers.
+double rounded_levels(double value) { return std::round(value * kLevels * 1e4) / 1e4; }
 
 std::array<double, 4> pixel_levels(const OIIO::ImageBuf& buffer, int x, int y) {
   float values[4] = {0, 0, 0, 0};
   buffer.getpixel(x, y, 0, values, std::min(4, buffer.nchannels()));
   std::array<double, 4> levels{};
-  // Rounded to a millionth of a level, so that 8-bit inputs give integers.
-  for (int c = 0; c < 4; ++c) levels[c] = std::round(values[c] * kLevels * 1e6) / 1e6;
+  for (int c = 0; c < 4; ++c) levels[c] = rounded_levels(values[c]);
   return levels;
 }
 
@@ -63,7 +69,7 @@ ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b) {
   ImageComparison result;
   result.width = a.width;
   result.height = a.height;
-  result.max_error = std::round(over_1_2.maxerror * kLevels * 1e6) / 1e6;
+  result.max_error = rounded_levels(over_1_2.maxerror);
   result.mean_error = over_1_2.meanerror * kLevels;
   result.rmse = over_1_2.rms_error * kLevels;
   result.fraction_over_1 = static_cast<double>(over_1_2.nfail) / pixels;

@@ -108,7 +108,8 @@ TEST_F(HttpRender, PngCompressionIsPartOfTheSceneAndOfItsEtag) {
 
   EXPECT_NE(by_level[1].etag, by_level[9].etag);
   EXPECT_FALSE(by_level[1].body == by_level[9].body);
-  EXPECT_LT(by_level[9].body.size(), by_level[1].body.size());
+  // No size order is asserted: on an image this small, deflate at level 9
+  // can come out a few bytes larger than level 1 (1610 against 1598 seen).
   auto bytes = [](const std::string& body) { return std::vector<std::uint8_t>(body.begin(), body.end()); };
   DecodedImage one = decode_image(bytes(by_level[1].body)), nine = decode_image(bytes(by_level[9].body));
   EXPECT_EQ(one.width, 80);
