@@ -98,6 +98,7 @@ std::string ProgramKey::describe() const {
   if (local_viewer) out << " localViewer";
   if (two_side) out << " twoSide";
   if (separate_specular) out << " separateSpecular";
+  if (shininess_zero) out << " shininess0";
   return out.str();
 }
 
@@ -105,7 +106,8 @@ std::size_t ProgramKeyHash::operator()(const ProgramKey& key) const {
   std::size_t h = static_cast<std::size_t>(key.shade_model);
   for (std::size_t v :
        {std::size_t(key.uber), std::size_t(key.reflection_term), std::size_t(key.local_viewer),
-        std::size_t(key.two_side), std::size_t(key.separate_specular), std::size_t(key.light_count),
+        std::size_t(key.two_side), std::size_t(key.separate_specular),
+        std::size_t(key.shininess_zero), std::size_t(key.light_count),
         std::size_t(key.positional_mask), std::size_t(key.spot_mask),
         std::size_t(key.attenuated_mask)})
     h = h * 31 + v;
@@ -119,6 +121,9 @@ ProgramKey make_program_key(const Scene& scene, const Object& object) {
   key.local_viewer = scene.light_model.local_viewer;
   key.two_side = scene.light_model.two_side;
   key.separate_specular = scene.light_model.color_control == ColorControl::separate_specular;
+  // The back material is used only with two-sided lighting.
+  key.shininess_zero = object.material.shininess == 0 &&
+                       (!key.two_side || object.back_material.shininess == 0);
   for (const Light& light : scene.lights) {
     if (!light.enabled) continue;
     const auto slot = static_cast<std::uint8_t>(1u << key.light_count);
@@ -164,6 +169,7 @@ std::string program_prelude(const ProgramKey& key) {
     define("TWO_SIDE", "u_two_side");
     define("SEPARATE_SPECULAR", "u_separate_specular");
     define("REFLECTION_TERM", "u_reflection_term");
+    define("SHININESS_ZERO", "false");  // power() takes x^0 = 1 at run time
     define("POSITIONAL(i)", "u_positional[i]");
     define("SPOT(i)", "u_spot[i]");
     define("ATTENUATED(i)", "u_attenuated[i]");
@@ -176,6 +182,7 @@ std::string program_prelude(const ProgramKey& key) {
   define("TWO_SIDE", flag(key.two_side));
   define("SEPARATE_SPECULAR", flag(key.separate_specular));
   define("REFLECTION_TERM", flag(key.reflection_term));
+  define("SHININESS_ZERO", flag(key.shininess_zero));
   if (slots > 0) {
     text += bool_array("kPositional", key.positional_mask, slots);
     text += bool_array("kSpot", key.spot_mask, slots);

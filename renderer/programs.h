@@ -28,6 +28,9 @@ struct ProgramKey {
   bool local_viewer = false;
   bool two_side = false;
   bool separate_specular = false;
+  // Every material the draw uses has shininess 0: (n.h)^0 = 1, so no half
+  // vector, reflection or pow (Mesa's key has the same bit).
+  bool shininess_zero = false;
   int light_count = 0;  // enabled lights, compacted in order
   std::uint8_t positional_mask = 0, spot_mask = 0, attenuated_mask = 0;  // bit i: light i
 

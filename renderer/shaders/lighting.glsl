@@ -25,7 +25,7 @@
 //     slots), every branch live: one program per shade model serves any scene.
 // Features, as the key names them:
 //   LIGHT_COUNT, POSITIONAL(i), SPOT(i), ATTENUATED(i), HOISTED_HALF(i),
-//   LOCAL_VIEWER, TWO_SIDE, SEPARATE_SPECULAR, REFLECTION_TERM
+//   LOCAL_VIEWER, TWO_SIDE, SEPARATE_SPECULAR, REFLECTION_TERM, SHININESS_ZERO
 // Structural in both builds (they change the interface between the stages):
 //   NUM_LIGHTS (array sizes), PER_FRAGMENT, FLAT, BACK_VARYINGS (a back colour
 //   is interpolated: two-sided specialized programs, and every uber program).
@@ -88,6 +88,9 @@ float spot_factor(int i, vec3 light_dir) {
 }
 
 float specular_term(int i, vec3 n, vec3 light_dir, vec3 view_dir, float shininess) {
+  // Shininess 0 on every material of the draw: (n.h)^0 = (r.v)^0 = 1 wherever
+  // the gate lets the specular through, with no vector or pow to compute.
+  if (SHININESS_ZERO) return 1.0;
   if (REFLECTION_TERM) {
     // The lecture's (r.v)^s, r the reflection of the incoming light about n.
     vec3 r = reflect(-light_dir, n);

@@ -116,6 +116,22 @@ TEST(Specialization, DirectionalOnlyPreludeHasNoAttenuationOrSpotPaths) {
   EXPECT_EQ(prelude.find("uniform"), std::string::npos) << "no feature is a uniform:\n" << prelude;
 }
 
+TEST(Specialization, ShininessZeroIsAKeyBitForTheMaterialsTheDrawUses) {
+  Scene scene;
+  scene.objects.emplace_back();  // GL's default material: shininess 0
+  Object& object = scene.objects.front();
+  EXPECT_TRUE(make_program_key(scene, object).shininess_zero);
+  EXPECT_NE(program_prelude(make_program_key(scene, object)).find("#define SHININESS_ZERO true\n"),
+            std::string::npos);
+  object.back_material.shininess = 5;  // unused without two-sided lighting
+  EXPECT_TRUE(make_program_key(scene, object).shininess_zero);
+  scene.light_model.two_side = true;
+  EXPECT_FALSE(make_program_key(scene, object).shininess_zero);
+  object.material.shininess = 5;
+  scene.light_model.two_side = false;
+  EXPECT_FALSE(make_program_key(scene, object).shininess_zero);
+}
+
 TEST(Specialization, UberPreludeMakesEveryFeatureAUniform) {
   const std::string prelude = program_prelude(uber_program_key(ShadeModel::smooth));
   for (const char* expected :
@@ -133,13 +149,17 @@ TEST(Specialization, UberPreludeMakesEveryFeatureAUniform) {
 TEST(Specialization, CompilerRemovesTheCodeTheKeyRulesOut) {
   Renderer renderer;  // a current core-profile context
   ProgramCache cache;
-  const UniformLocations directional = cache.get(directional_key()).uniforms;
+  ProgramKey shiny_directional = directional_key();
+  shiny_directional.shininess_zero = false;  // a material with a highlight
+  const UniformLocations directional = cache.get(shiny_directional).uniforms;
   EXPECT_EQ(directional.light_attenuation, -1);
   EXPECT_EQ(directional.spot_direction, -1);
   EXPECT_EQ(directional.spot_cos_cutoff, -1);
   EXPECT_EQ(directional.spot_exponent, -1);
   EXPECT_GE(directional.half_vector, 0) << "the hoisted half vector is read";
   EXPECT_EQ(directional.light_count, -1) << "no feature uniforms";
+  EXPECT_EQ(cache.get(directional_key()).uniforms.half_vector, -1)
+      << "shininess 0 everywhere: no half vector at all";
 
   Scene scene;
   scene.lights = {attenuated(spot({0, 0, 3}, {0, 0, -1}, 30, 2, gray(1)), 1, 0.1, 0)};
@@ -156,7 +176,7 @@ TEST(Specialization, CompilerRemovesTheCodeTheKeyRulesOut) {
        {uber.light_attenuation, uber.spot_cos_cutoff, uber.half_vector, uber.light_count,
         uber.local_viewer, uber.two_side, uber.spot, uber.attenuated, uber.hoisted_half})
     EXPECT_GE(location, 0);
-  EXPECT_EQ(cache.compilations(), 3u);
+  EXPECT_EQ(cache.compilations(), 4u);
 }
 
 Scene sphere_scene() {
