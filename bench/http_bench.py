@@ -31,10 +31,21 @@ SCENE_FILE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
 SIZES = (256, 512, 1024)
 
 
+_serial = iter(range(1, 1 << 62))
+_serial_lock = threading.Lock()
+
+
 def scene_body(size):
+    """The scene at this size, made unique per call by a background red far
+    below one 8-bit level (the same pixels): so neither the image cache nor
+    single-flight (identical concurrent requests share one render) answers
+    for the renderer."""
     with open(SCENE_FILE) as f:
         scene = json.load(f)
     scene["width"] = scene["height"] = size
+    with _serial_lock:
+        n = next(_serial)
+    scene["background"] = [n * 1e-12, 0, 0, 1]
     return json.dumps(scene).encode()
 
 
@@ -92,12 +103,13 @@ def wait_ready(port, body):
     sys.exit("http_bench: the server never answered 200")
 
 
-def latency(port, body, requests):
+def latency(port, size, requests):
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
     for _ in range(3):  # every worker's programs, meshes and framebuffer made
-        post(connection, body)
+        post(connection, scene_body(size))
     times = []
     for _ in range(requests):
+        body = scene_body(size)
         start = time.perf_counter()
         status, _ = post(connection, body)
         times.append((time.perf_counter() - start) * 1000)
@@ -108,14 +120,14 @@ def latency(port, body, requests):
     return statistics.median(times), times[int(0.9 * (len(times) - 1))]
 
 
-def throughput(port, body, clients, seconds):
+def throughput(port, size, clients, seconds):
     counts, errors = [0] * clients, [0] * clients
     stop_at = time.monotonic() + seconds
 
     def client(i):
         connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
         while time.monotonic() < stop_at:
-            status, _ = post(connection, body)
+            status, _ = post(connection, scene_body(size))
             if status == 200:
                 counts[i] += 1
             else:
@@ -134,9 +146,13 @@ def throughput(port, body, clients, seconds):
 
 def in_process(bench):
     """Median render+readback+encode of the same scenes, from glint_bench."""
+    # The same allocator settings as a worker (server/worker_main.cpp's
+    # mallopt), so the baseline does not pay page faults the worker avoids.
+    env = dict(os.environ, MALLOC_MMAP_THRESHOLD_=str(128 << 20), MALLOC_TRIM_THRESHOLD_=str(512 << 20))
     output = subprocess.run(
         [bench, "--benchmark_filter=^pipeline/sphere-64x32-1light/", "--benchmark_format=json",
-         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True).stdout
+         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True,
+        env=env).stdout
     results = {}
     for b in json.loads(output)["benchmarks"]:
         results[int(b["name"].split("/")[2])] = b["total_ms"]
@@ -159,9 +175,8 @@ def main():
         try:
             wait_ready(server.port, scene_body(256))
             for size in SIZES:
-                body = scene_body(size)
-                med, p90 = latency(server.port, body, args.requests)
-                rate, errors = throughput(server.port, body, args.clients, args.seconds)
+                med, p90 = latency(server.port, size, args.requests)
+                rate, errors = throughput(server.port, size, args.clients, args.seconds)
                 results[(workers, size)] = (med, p90, rate, errors)
                 print(f"workers={workers} {size}^2: latency median {med:.2f} ms p90 {p90:.2f} ms, "
                       f"{rate:.1f} images/s ({errors} errors)", flush=True)
