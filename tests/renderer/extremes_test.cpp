@@ -36,6 +36,7 @@
 #include "renderer/image_io.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
+#include "tests/renderer/shared_renderer.h"
 #include "tests/renderer/scene_builders.h"
 
 namespace glint {
@@ -45,10 +46,7 @@ using namespace glint::test::build;
 
 constexpr int kEdgeJump = 32;  // levels: a jump in the reference's 3x3 neighbourhood is an edge
 
-Renderer& shared_renderer() {
-  static Renderer renderer;
-  return renderer;
-}
+using test::shared_renderer;
 
 // ---------------------------------------------------------------- scenes
 

@@ -31,6 +31,7 @@
 #include "api/presets.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
+#include "tests/renderer/shared_renderer.h"
 
 namespace glint {
 namespace {
@@ -44,10 +45,7 @@ constexpr double kHardFailLevels = 32.0;
 const fs::path kGoldenDir = fs::path(GLINT_SOURCE_DIR) / "tests" / "golden";
 const fs::path kOutputDir = fs::path(GLINT_BINARY_DIR) / "golden-output";
 
-Renderer& shared_renderer() {
-  static Renderer renderer;  // one context for the whole suite
-  return renderer;
-}
+using test::shared_renderer;
 
 OIIO::ImageBuf to_buffer(const Image& image) {
   OIIO::ImageSpec spec(image.width, image.height, 4, OIIO::TypeDesc::UINT8);

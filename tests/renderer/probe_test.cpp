@@ -9,14 +9,12 @@
 #include "api/presets.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
+#include "tests/renderer/shared_renderer.h"
 
 namespace glint {
 namespace {
 
-Renderer& shared_renderer() {
-  static Renderer renderer;
-  return renderer;
-}
+using test::shared_renderer;
 
 Image render_json(const char* text) {
   ParseResult parsed = parse_scene_text(text, shared_renderer().gl_limits());

@@ -17,14 +17,12 @@
 #include "renderer/image_io.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
+#include "tests/renderer/shared_renderer.h"
 
 namespace glint {
 namespace {
 
-Renderer& shared_renderer() {
-  static Renderer renderer;
-  return renderer;
-}
+using test::shared_renderer;
 
 // ------------------------------------------------------------ scene helpers
 
