@@ -6,7 +6,6 @@
 #include <chrono>
 #include <csignal>
 #include <cstdlib>
-#include <malloc.h>
 #include <string_view>
 #include <cstdio>
 #include <exception>
@@ -14,6 +13,7 @@
 #include <memory>
 
 #include "api/parse.h"
+#include "renderer/allocator.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
@@ -88,11 +88,7 @@ int run_worker_command(int /*argc*/, char** /*argv*/) {
   // connections, other workers' sockets) is not ours to hold open.
   close_range(kWorkerFd + 1, ~0U, 0);
 
-  // Keep freed image buffers instead of returning them to the kernel: at
-  // 1024x1024 a fresh mmap per request cost ~40 ms of page faults
-  // (docs/PERFORMANCE.md).
-  mallopt(M_MMAP_THRESHOLD, 128 << 20);
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);
+  keep_freed_memory();  // no page faults for each request's buffers
 
   protocol::Hello hello;
   hello.pid = getpid();

@@ -3,13 +3,18 @@
 // On four canonical scenes it sweeps shade model x tessellation (fixed levels
 // and detail "auto" at maxPixelError 0.5 and 0.25) x samples x image size,
 // and for every setting records the median in-process time of Renderer::render
-// (render + readback) and of render + encode, the triangle count, and the
-// error against the exact reference renderer (supersample 8, rendered once per
-// scene and size). Writes, under --out:
+// (render + readback) and of render + encode, the median end-to-end time of
+// POST /v1/render to a `glint serve` it starts on loopback (one worker, image
+// cache off; request sent to whole PNG received, one keep-alive connection;
+// --no-http skips it), the triangle count, and the error against the exact
+// reference renderer (supersample 8, rendered once per scene and size). The
+// process keeps freed memory as a worker does (renderer/allocator.h), so both
+// times pay the same allocation costs. Writes, under --out:
 //   sweep.csv   one row per setting (pareto = 1 on its scene+size's front)
-//   front.csv   the Pareto-optimal rows, per scene+size, by time
+//   front.csv   the Pareto-optimal rows, per scene+size, by in-process time
+//   front-http.csv  the same by end-to-end time (pareto_http = 1)
 //   summary.md  per scene+size: the front as a table, and auto's distance to it
-// bench/sweep/pareto.gp plots sweep.csv and front.csv into pareto.png.
+// bench/sweep/pareto.gp plots sweep.csv and a front into pareto*.png.
 //
 // The front minimises (render + readback time, mean error). "Distance" of a
 // point from the front is given two ways: time_gap = its time over the time of
@@ -22,22 +27,28 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
+#include <httplib.h>
+
 #include "api/parse.h"
 #include "api/presets.h"
+#include "renderer/allocator.h"
 #include "renderer/image_io.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
+#include "tests/server/server_process.h"
 
 namespace {
 
@@ -232,6 +243,65 @@ Error image_error(const glint::Image& image, const glint::Image& reference) {
   return error;
 }
 
+// ---- end to end over HTTP -------------------------------------------------
+
+// `glint serve` on a free loopback port with one worker (the in-process
+// renderer is one context too) and the image cache off, so every request
+// renders. Each request is also made unique by a background red far below
+// one 8-bit level (the same pixels), so neither a cache nor single-flight
+// could answer for the renderer.
+class HttpTimer {
+ public:
+  HttpTimer() : server_({"--workers", "1", "--cache-bytes", "0"}), client_(server_.client()) {
+    if (!server_.wait_ready()) throw std::runtime_error("glint serve did not become ready");
+    client_.set_keep_alive(true);
+    // httplib writes the headers and the body separately: without this, Nagle
+    // holds the body for the server's delayed ACK (~40 ms a request here).
+    // curl and browsers set it too.
+    client_.set_tcp_nodelay(true);
+  }
+
+  // The median time of `runs` POST /v1/render of the scene (request sent to
+  // the whole PNG received), after one untimed request whose PNG must be
+  // byte for byte `expected_png` (what this process rendered and encoded).
+  double median_ms(const json& document, const glint::Scene& parsed,
+                   const std::vector<std::uint8_t>& expected_png, int runs) {
+    const std::string warm = post(unique(document, parsed));
+    if (warm.size() != expected_png.size() ||
+        std::memcmp(warm.data(), expected_png.data(), warm.size()) != 0)
+      throw std::runtime_error("the server's PNG differs from the in-process one");
+    std::vector<double> times;
+    for (int run = 0; run < runs; ++run) {
+      const std::string body = unique(document, parsed);
+      const auto t0 = Clock::now();
+      post(body);
+      times.push_back(ms_since(t0));
+    }
+    return median(times);
+  }
+
+ private:
+  std::string unique(json document, const glint::Scene& parsed) {
+    const glint::Color& b = parsed.background;
+    const double nudge = static_cast<double>(++serial_) * 1e-12;
+    document["background"] = {b.r < 0.5 ? b.r + nudge : b.r - nudge, b.g, b.b, b.a};
+    return document.dump();
+  }
+
+  std::string post(const std::string& body) {
+    auto response = client_.Post("/v1/render", body, "application/json");
+    if (!response) throw std::runtime_error("POST /v1/render failed: " + httplib::to_string(response.error()));
+    if (response->status != 200)
+      throw std::runtime_error("POST /v1/render: HTTP " + std::to_string(response->status) + ": " +
+                               response->body.substr(0, 300));
+    return std::move(response->body);
+  }
+
+  glint::test::ServerProcess server_;
+  httplib::Client client_;
+  std::uint64_t serial_ = 0;
+};
+
 // ---- results and the front ------------------------------------------------
 
 struct Row {
@@ -242,21 +312,28 @@ struct Row {
   double gl_ms = 0;           // median of stats.timings render + readback
   double call_ms = 0;         // median wall time of Renderer::render()
   double call_encode_ms = 0;  // median of render() + encode_image() (PNG)
+  double http_ms = 0;         // median POST /v1/render, request to PNG received; 0: not measured
   Error error;
-  bool pareto = false;
+  bool pareto = false;       // on the front by in-process time (call_ms)
+  bool pareto_http = false;  // on the front by end-to-end time (http_ms)
   double time_gap = 1, err_gap = 1;
 };
 
-bool dominates(const Row& a, const Row& b) {
-  return a.call_ms <= b.call_ms && a.error.mean <= b.error.mean &&
-         (a.call_ms < b.call_ms || a.error.mean < b.error.mean);
+// Whether a is at least as fast (by `time`) and as accurate as b, and better in one.
+bool dominates(const Row& a, const Row& b, double Row::*time) {
+  return a.*time <= b.*time && a.error.mean <= b.error.mean &&
+         (a.*time < b.*time || a.error.mean < b.error.mean);
 }
 
-// Marks the front of one scene+size and every row's gaps to it.
+bool on_front(const std::vector<Row*>& group, const Row& row, double Row::*time) {
+  return std::none_of(group.begin(), group.end(),
+                      [&](const Row* other) { return dominates(*other, row, time); });
+}
+
 void mark_front(std::vector<Row*>& group) {
   for (Row* row : group) {
-    row->pareto = std::none_of(group.begin(), group.end(),
-                               [&](const Row* other) { return dominates(*other, *row); });
+    row->pareto = on_front(group, *row, &Row::call_ms);
+    row->pareto_http = row->http_ms > 0 && on_front(group, *row, &Row::http_ms);
   }
   for (Row* row : group) {
     double fastest_as_good = std::numeric_limits<double>::infinity();
@@ -274,15 +351,16 @@ void mark_front(std::vector<Row*>& group) {
 void write_csv(const std::filesystem::path& path, const std::vector<const Row*>& rows) {
   std::ofstream out(path);
   out << "scene,size,samples,shade,tess,level,auto,triangles,gl_ms,call_ms,call_encode_ms,"
-         "max_err,mean_err,frac_over_2,pareto,time_gap,err_gap\n";
+         "max_err,mean_err,frac_over_2,pareto,time_gap,err_gap,http_ms,pareto_http\n";
   char line[512];
   for (const Row* r : rows) {
     std::snprintf(line, sizeof line,
-                  "%s,%d,%d,%s,%s,%d,%d,%lld,%.3f,%.3f,%.3f,%.0f,%.4f,%.5f,%d,%.3f,%.3f\n",
+                  "%s,%d,%d,%s,%s,%d,%d,%lld,%.3f,%.3f,%.3f,%.0f,%.4f,%.5f,%d,%.3f,%.3f,%.3f,%d\n",
                   r->scene.c_str(), r->size, r->samples, r->shade.c_str(), r->tess.c_str(), r->level,
                   r->automatic ? 1 : 0, static_cast<long long>(r->triangles), r->gl_ms, r->call_ms,
                   r->call_encode_ms, r->error.max, r->error.mean, r->error.frac_over_2,
-                  r->pareto ? 1 : 0, r->time_gap, r->err_gap);
+                  r->pareto ? 1 : 0, r->time_gap, r->err_gap, r->http_ms,
+                  r->pareto_http ? 1 : 0);
     out << line;
   }
 }
@@ -292,6 +370,24 @@ void write_summary(const std::filesystem::path& path,
                    const std::vector<std::string>& order) {
   std::ofstream out(path);
   char line[512];
+  // End to end against in process, per size: what a request adds (parse,
+  // canonical form and its hash, the worker's pipe, HTTP) to render + encode.
+  std::map<int, std::vector<double>> ratios, added;
+  for (const auto& [key, group] : groups)
+    for (const Row* r : group)
+      if (r->http_ms > 0) {
+        ratios[key.second].push_back(r->http_ms / r->call_encode_ms);
+        added[key.second].push_back(r->http_ms - r->call_encode_ms);
+      }
+  for (const auto& [size, values] : ratios) {
+    std::snprintf(line, sizeof line,
+                  "HTTP at %dx%d: median over %zu settings of HTTP / (render + encode in process) "
+                  "%.2f, of the difference %.2f ms\n",
+                  size, size, values.size(), median(values), median(added.at(size)));
+    out << line;
+    std::cerr << "glint_sweep: " << line;
+  }
+  if (!ratios.empty()) out << "\n";
   for (const std::string& scene : order) {
     for (const auto& [key, group] : groups) {
       if (key.first != scene) continue;
@@ -302,13 +398,15 @@ void write_summary(const std::filesystem::path& path,
                 [](const Row* a, const Row* b) { return a->call_ms < b->call_ms; });
       const double fastest = front.empty() ? 1 : front.front()->call_ms;
       out << "#### " << scene << ", " << key.second << "x" << key.second << "\n\n"
-          << "| setting | triangles | time (ms) | × fastest | mean / max error | > 2 levels |\n"
-          << "|---|---|---|---|---|---|\n";
+          << "| setting | triangles | time (ms) | × fastest | + encode (ms) | HTTP (ms) | mean / max error | > 2 levels |\n"
+          << "|---|---|---|---|---|---|---|---|\n";
       for (const Row* r : front) {
-        std::snprintf(line, sizeof line, "| %s %s, %d× | %lld | %.2f | %.2f | %.3f / %.0f | %.2f %% |\n",
+        std::snprintf(line, sizeof line,
+                      "| %s %s, %d× | %lld | %.2f | %.2f | %.2f | %.2f | %.3f / %.0f | %.2f %% |\n",
                       r->shade.c_str(), r->tess.c_str(), r->samples,
                       static_cast<long long>(r->triangles), r->call_ms, r->call_ms / fastest,
-                      r->error.mean, r->error.max, 100 * r->error.frac_over_2);
+                      r->call_encode_ms, r->http_ms, r->error.mean, r->error.max,
+                      100 * r->error.frac_over_2);
         out << line;
       }
       out << "\nauto:\n\n";
@@ -332,6 +430,7 @@ struct Options {
   int runs = 15;
   int ref_supersample = 8;
   bool large = false;  // adds 512x512
+  bool http = true;    // also time POST /v1/render end to end
   std::vector<std::string> only;  // scene names; empty: all
 };
 
@@ -351,11 +450,13 @@ Options parse_options(int argc, char** argv) {
       options.ref_supersample = std::max(1, std::stoi(value()));
     } else if (arg == "--large") {
       options.large = true;
+    } else if (arg == "--no-http") {
+      options.http = false;
     } else if (arg == "--scene") {
       options.only.push_back(value());
     } else {
       std::cerr << "usage: glint_sweep [--out DIR] [--runs N] [--ref-supersample N] [--large] "
-                   "[--scene sphere|spotlight|teddy|torus8]...\n";
+                   "[--no-http] [--scene sphere|spotlight|teddy|torus8]...\n";
       std::exit(arg == "--help" ? 0 : 2);
     }
   }
@@ -366,6 +467,7 @@ Options parse_options(int argc, char** argv) {
 
 int main(int argc, char** argv) try {
   const Options options = parse_options(argc, argv);
+  glint::keep_freed_memory();  // as the server's worker does: the same costs in and out of process
   std::filesystem::create_directories(options.out);
   const auto start = Clock::now();
 
@@ -373,6 +475,8 @@ int main(int argc, char** argv) try {
   const glint::Limits limits = renderer.gl_limits();
   std::cerr << "glint_sweep: " << renderer.info().gl_renderer << ", max samples "
             << renderer.info().max_samples << ", " << options.runs << " runs per setting\n";
+  std::optional<HttpTimer> http;
+  if (options.http) http.emplace();
 
   std::vector<int> sizes = {128, 256};
   if (options.large) sizes.push_back(512);
@@ -406,12 +510,13 @@ int main(int argc, char** argv) try {
         glint::RenderStats stats;
         glint::Image image = renderer.render(parsed, &stats);  // warm: programs, meshes
         std::vector<double> gl, call, call_encode;
+        std::vector<std::uint8_t> png;
         for (int run = 0; run < options.runs; ++run) {
           const auto t0 = Clock::now();
           image = renderer.render(parsed, &stats);
           const double render_ms = ms_since(t0);
           const auto t1 = Clock::now();
-          const std::vector<std::uint8_t> png = glint::encode_image(image);
+          png = glint::encode_image(image);
           const double encode_ms = ms_since(t1);
           if (png.empty()) throw std::runtime_error("empty PNG");
           gl.push_back(stats.timings.render_ms + stats.timings.readback_ms);
@@ -430,6 +535,7 @@ int main(int argc, char** argv) try {
         row.gl_ms = median(gl);
         row.call_ms = median(call);
         row.call_encode_ms = median(call_encode);
+        if (http) row.http_ms = http->median_ms(setting_document(scene, s), parsed, png, options.runs);
         row.error = image_error(image, reference);
         rows.push_back(row);
       }
@@ -440,19 +546,26 @@ int main(int argc, char** argv) try {
   for (Row& row : rows) groups[{row.scene, row.size}].push_back(&row);
   for (auto& [key, group] : groups) mark_front(group);
 
-  std::vector<const Row*> all, front;
+  std::vector<const Row*> all;
   for (const Row& row : rows) all.push_back(&row);
-  for (const auto& [key, group] : groups)
-    for (const Row* row : group)
-      if (row->pareto) front.push_back(row);
-  std::stable_sort(front.begin(), front.end(), [](const Row* a, const Row* b) {
-    return std::tie(a->scene, a->size, a->call_ms) < std::tie(b->scene, b->size, b->call_ms);
-  });
+  // The rows on a front, by scene, size and time (the plot draws them as steps).
+  auto front = [&](bool Row::*on, double Row::*time) {
+    std::vector<const Row*> result;
+    for (const auto& [key, group] : groups)
+      for (const Row* row : group)
+        if (row->*on) result.push_back(row);
+    std::stable_sort(result.begin(), result.end(), [&](const Row* a, const Row* b) {
+      return std::tie(a->scene, a->size, a->*time) < std::tie(b->scene, b->size, b->*time);
+    });
+    return result;
+  };
   write_csv(options.out / "sweep.csv", all);
-  write_csv(options.out / "front.csv", front);
+  write_csv(options.out / "front.csv", front(&Row::pareto, &Row::call_ms));
+  if (http) write_csv(options.out / "front-http.csv", front(&Row::pareto_http, &Row::http_ms));
   write_summary(options.out / "summary.md", groups, order);
   std::cerr << "glint_sweep: " << rows.size() << " settings in " << ms_since(start) / 1000
-            << " s; wrote " << (options.out / "sweep.csv").string() << ", front.csv, summary.md\n";
+            << " s; wrote " << (options.out / "sweep.csv").string() << ", front.csv"
+            << (http ? ", front-http.csv" : "") << ", summary.md\n";
   return 0;
 } catch (const std::exception& e) {
   std::cerr << "glint_sweep: " << e.what() << "\n";
