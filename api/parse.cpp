@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <map>
 
+#include "api/detail.h"
 #include "api/parse_internal.h"
 #include "api/triangle_count.h"
 
@@ -142,8 +143,10 @@ void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scen
                "expected width × height <= " + std::to_string(ctx.limits().max_pixels) +
                    " pixels (this server's limit), got " + std::to_string(scene.width) + " × " +
                    std::to_string(scene.height) + " = " + std::to_string(pixels));
+  // What will be drawn: with detail "auto", the counts it chooses.
   std::int64_t triangles = 0;
-  for (const Object& object : scene.objects) triangles += triangle_count(object.shape);
+  for (const Object& object : (any_automatic(scene) ? resolve_detail(scene) : scene).objects)
+    triangles += triangle_count(object.shape);
   if (triangles > ctx.limits().max_triangles)
     ctx.report("/objects", "too_many_triangles",
                "expected at most " + std::to_string(ctx.limits().max_triangles) +

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <optional>
 
+#include "api/detail.h"
 #include "api/parse_internal.h"
 
 namespace glint::detail {
@@ -249,6 +250,22 @@ struct ObjectReader {
   }
 };
 
+// An object that asks for detail "auto" itself and also gives a parameter
+// auto chooses contradicts itself: said, not silently ignored. (Under a
+// scene-wide "auto" the scene's switch chooses them; "fixed" exempts one.)
+template <class J>
+void check_auto_parameters(Context& ctx, const std::string& pointer,
+                           const std::vector<std::string_view>& present, const J& value,
+                           ShapeKind kind) {
+  for (const std::string_view name : auto_parameters(kind)) {
+    if (!contains(present, name)) continue;
+    ctx.report(child(pointer, name), "conflicts_with_detail",
+               "expected no " + std::string(name) + " on an object whose detail is \"auto\" (it " +
+                   "chooses them from the projected size; remove it, or set " + pointer +
+                   "/detail to \"fixed\"), got " + describe(value.at(std::string(name))));
+  }
+}
+
 template <class J>
 Object read_object(Context& ctx, const std::string& pointer, const J& value,
                    const ObjectDefaults& defaults) {
@@ -266,6 +283,7 @@ Object read_object(Context& ctx, const std::string& pointer, const J& value,
                "expected a shape (required), one of " + shape_names() + ", got nothing");
   else if (kind && ctx.count() == before)
     check_shape(ctx, pointer, present, object.shape);
+  if (kind && object.detail == ObjectDetail::automatic) check_auto_parameters(ctx, pointer, present, value, *kind);
   return object;
 }
 

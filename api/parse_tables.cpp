@@ -58,7 +58,8 @@ constexpr Field<Scene> kSceneFields[] = {
       .description = "glint: the objects' default tessellation: fixed (their slices, stacks, "
                      "sides, rings, subdivisions) or auto (chosen per object from its projected "
                      "size so that the geometric error stays under maxPixelError pixels; "
-                     "explicit tessellation parameters on such an object are ignored)",
+                     "it chooses them over any an object gives, unless the object's detail "
+                     "is fixed)",
       .enum_values = kDetailNames},
      &Scene::detail},
     {{.name = "maxPixelError", .type = T::number,
@@ -223,8 +224,8 @@ constexpr Field<Object> kObjectFields[] = {
      &Object::shade_model},
     {{.name = "detail", .type = T::string,
       .description = "glint: scene (the scene's detail, the default), fixed or auto; with auto "
-                     "the tessellation parameters are chosen for maxPixelError and any given "
-                     "are ignored",
+                     "the curved parameters (slices, sphere stacks, sides, rings; a square's "
+                     "subdivisions) are chosen for maxPixelError and may not be given",
       .enum_values = kObjectDetailNames},
      &Object::detail},
 };

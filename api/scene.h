@@ -27,7 +27,7 @@ enum class ImageFormat { png, png16, exr };
 enum class LightSpace { world, eye };
 enum class RendererKind { gl, reference };  // glint: "reference" is the exact CPU ray caster
 // glint: tessellation as given (fixed) or chosen from the projected size
-// (automatic, renderer/detail.h). An object's `scene` takes the scene's.
+// (automatic, api/detail.h). An object's `scene` takes the scene's.
 enum class Detail { fixed, automatic };
 enum class ObjectDetail { scene, fixed, automatic };
 

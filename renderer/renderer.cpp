@@ -13,7 +13,7 @@
 #include "renderer/gl.h"
 #include "renderer/mesh_cache.h"
 #include "renderer/programs.h"
-#include "renderer/detail.h"
+#include "api/detail.h"
 #include "renderer/reference_renderer.h"
 
 namespace glint {
@@ -297,13 +297,9 @@ Image Renderer::render(const Scene& scene, RenderStats* stats) {
     out.timings.render_ms = ms_since(start);
     return image;
   }
-  // detail "auto" (renderer/detail.h): counts from the projected size. Only
+  // detail "auto" (api/detail.h): counts from the projected size. Only
   // a scene that asks for it pays for the copy.
-  const bool automatic = scene.detail == Detail::automatic ||
-                         std::any_of(scene.objects.begin(), scene.objects.end(), [](const Object& o) {
-                           return o.detail == ObjectDetail::automatic;
-                         });
-  return automatic ? impl_->render(resolve_detail(scene), out) : impl_->render(scene, out);
+  return any_automatic(scene) ? impl_->render(resolve_detail(scene), out) : impl_->render(scene, out);
 }
 
 WarmUpStats Renderer::warm_up() {

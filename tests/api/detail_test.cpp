@@ -1,7 +1,8 @@
-// The detail fields (renderer/detail.h): "detail" at scene and object level,
+// The detail fields (api/detail.h): "detail" at scene and object level,
 // "maxPixelError" at scene level; additive, with defaults that change nothing.
 #include <gtest/gtest.h>
 
+#include "api/detail.h"
 #include "tests/api/api_test_helpers.h"
 
 namespace glint {
@@ -34,6 +35,61 @@ TEST(Detail, RejectsBadValues) {
     const ParseResult r = parse(text);
     EXPECT_FALSE(r.ok()) << text;
   }
+}
+
+// An object that asks for auto itself may not also give what auto chooses:
+// each such parameter is named, and the message says how to resolve it.
+TEST(Detail, ObjectAutoRejectsTheParametersItChooses) {
+  const ParseResult r = parse(R"({"objects": [
+      {"shape": "sphere", "detail": "auto", "slices": 20, "stacks": 10},
+      {"shape": "square", "detail": "auto", "subdivisions": [4, 4]},
+      {"shape": "cylinder", "detail": "auto", "slices": 12}]})");
+  ASSERT_FALSE(r.ok());
+  std::vector<std::string> pointers;
+  for (const Problem& p : r.problems) {
+    EXPECT_EQ(p.code, "conflicts_with_detail") << p.pointer;
+    pointers.push_back(p.pointer);
+  }
+  EXPECT_EQ(pointers, (std::vector<std::string>{"/objects/0/slices", "/objects/0/stacks",
+                                                "/objects/1/subdivisions", "/objects/2/slices"}));
+  EXPECT_NE(r.problems[0].message.find("got number 20"), std::string::npos) << r.problems[0].message;
+  EXPECT_NE(r.problems[0].message.find("/objects/0/detail to \"fixed\""), std::string::npos)
+      << r.problems[0].message;
+}
+
+// What auto does not choose is the object's: cone and cylinder stacks, disk
+// loops. And a scene-wide auto chooses over given counts (a preset can be
+// switched to auto as it is); "fixed" exempts an object.
+TEST(Detail, WhatAutoLeavesAndTheSceneWideSwitch) {
+  EXPECT_TRUE(parse(R"({"objects": [{"shape": "cylinder", "detail": "auto", "stacks": 9},
+                                    {"shape": "disk", "detail": "auto", "loops": 5}]})").ok());
+  const Scene s = parse_ok(R"({"detail": "auto", "objects": [
+      {"shape": "sphere", "slices": 7, "stacks": 5},
+      {"shape": "sphere", "slices": 7, "stacks": 5, "detail": "fixed"},
+      {"shape": "cone", "stacks": 9}]})");
+  const Scene r = resolve_detail(s);
+  EXPECT_NE(r.objects[0].shape.slices, 7);
+  EXPECT_EQ(r.objects[1].shape.slices, 7);
+  EXPECT_EQ(r.objects[1].shape.stacks, 5);
+  EXPECT_EQ(r.objects[2].shape.stacks, 9);
+}
+
+// The validator counts the triangles auto will draw, not the fixed counts:
+// five unit spheres 0.05 from a 4096-pixel camera at 0.01 px get the capped
+// 1024 slices x 1024 stacks (2 095 104 triangles each), over the 4 M limit;
+// the same five at their fixed 32 x 16 are 4 800.
+TEST(Detail, TriangleLimitCountsWhatAutoChooses) {
+  std::string objects;
+  for (int i = 0; i < 5; ++i) objects += std::string(i ? "," : "") + R"({"shape": "sphere"})";
+  const std::string scene = R"({"width": 4096, "height": 4096, "maxPixelError": 0.01,
+      "camera": {"eye": [0, 0, 1.05], "near": 0.01}, "objects": [)" + objects + "]";
+  EXPECT_TRUE(parse(scene + "}").ok());
+  const ParseResult r = parse(scene + R"(, "detail": "auto"})");
+  ASSERT_FALSE(r.ok());
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].pointer, "/objects");
+  EXPECT_EQ(r.problems[0].code, "too_many_triangles");
+  EXPECT_NE(r.problems[0].message.find("got 10475520"), std::string::npos) << r.problems[0].message;
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// `"detail": "auto"` (renderer/detail.h): the chosen tessellation's measured
+// `"detail": "auto"` (api/detail.h): the chosen tessellation's measured
 // geometric error, projected to pixels, stays under maxPixelError at several
 // sizes and distances, and a farther object gets fewer triangles.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "api/limits.h"
-#include "renderer/detail.h"
+#include "api/detail.h"
 #include "renderer/shapes.h"
 #include "tests/renderer/scene_builders.h"
 

@@ -10,16 +10,28 @@
 // sphere's nearest point, or the near plane), with the modelling matrix's
 // largest stretch (its spectral norm), so it holds over the whole object.
 // Parameters along straight generators (cone and cylinder stacks, disk loops)
-// and flat shapes (square) carry no geometric error: they keep their defaults
-// (a square: 1 x 1). Cube, teapot, the solids and meshes are as given.
+// carry no geometric error: auto leaves them as given. A flat square has none
+// either: it gets 1 x 1. Cube, teapot, the solids and meshes are as given.
 // Counts are capped at kMaxTessellation (kMaxGluSlices for cylinder and disk
 // slices), so the error may exceed the target for an object filling a huge
-// image; the validator's triangle count is the fixed one (see README).
+// image. The validator counts the triangles of the resolved scene.
 #pragma once
+
+#include <span>
+#include <string_view>
 
 #include "api/scene.h"
 
 namespace glint {
+
+// The shape parameters detail "auto" chooses for a kind (empty: none). An
+// object whose own detail is "auto" may not give them (the validator says so).
+std::span<const std::string_view> auto_parameters(ShapeKind kind);
+
+// Whether the object's detail, with the scene's as its default, is "auto".
+bool is_automatic(const Scene& scene, const Object& object);
+// Whether any object's is (only then is resolve_detail() worth its copy).
+bool any_automatic(const Scene& scene);
 
 // The scene with every object of effective detail "auto" given its counts,
 // and every object's detail made explicit (fixed or automatic). Pure.

@@ -1,4 +1,4 @@
-#include "renderer/detail.h"
+#include "api/detail.h"
 
 #include <algorithm>
 #include <cmath>
@@ -47,14 +47,8 @@ Bounds bounds(const Shape& s) {
   }
 }
 
-bool resolvable(ShapeKind kind) {
-  return kind == ShapeKind::sphere || kind == ShapeKind::torus || kind == ShapeKind::cone ||
-         kind == ShapeKind::cylinder || kind == ShapeKind::disk || kind == ShapeKind::square;
-}
-
 // `error` is in object units.
 void choose(Shape& s, double error) {
-  const Shape d = default_shape(s.kind);
   switch (s.kind) {
     case ShapeKind::sphere:
       s.slices = chords_for(s.radius, error / 2, 3, kMaxTessellation);
@@ -67,15 +61,12 @@ void choose(Shape& s, double error) {
       break;
     case ShapeKind::cone:
       s.slices = chords_for(s.base, error, 3, kMaxTessellation);
-      s.stacks = d.stacks;
       break;
     case ShapeKind::cylinder:
       s.slices = chords_for(s.radius, error, 3, kMaxGluSlices);
-      s.stacks = d.stacks;
       break;
     case ShapeKind::disk:
       s.slices = chords_for(s.outer_radius, error, 3, kMaxGluSlices);
-      s.loops = d.loops;
       break;
     case ShapeKind::square: s.subdivisions = {1, 1}; break;
     default: break;
@@ -83,6 +74,32 @@ void choose(Shape& s, double error) {
 }
 
 }  // namespace
+
+std::span<const std::string_view> auto_parameters(ShapeKind kind) {
+  static constexpr std::string_view kSliceStack[] = {"slices", "stacks"};
+  static constexpr std::string_view kSidesRings[] = {"sides", "rings"};
+  static constexpr std::string_view kSlices[] = {"slices"};
+  static constexpr std::string_view kSubdivisions[] = {"subdivisions"};
+  switch (kind) {
+    case ShapeKind::sphere: return kSliceStack;
+    case ShapeKind::torus: return kSidesRings;
+    case ShapeKind::cone:
+    case ShapeKind::cylinder:
+    case ShapeKind::disk: return kSlices;
+    case ShapeKind::square: return kSubdivisions;
+    default: return {};
+  }
+}
+
+bool is_automatic(const Scene& scene, const Object& object) {
+  return object.detail == ObjectDetail::automatic ||
+         (object.detail == ObjectDetail::scene && scene.detail == Detail::automatic);
+}
+
+bool any_automatic(const Scene& scene) {
+  return std::any_of(scene.objects.begin(), scene.objects.end(),
+                     [&](const Object& o) { return is_automatic(scene, o); });
+}
 
 int chords_for(double radius, double error, int minimum, int cap) {
   if (!(radius > 0)) return minimum;
@@ -107,10 +124,9 @@ Scene resolve_detail(const Scene& scene) {
   Scene out = scene;
   const glm::dmat4 view = view_matrix(scene.camera);
   for (Object& o : out.objects) {
-    const bool automatic = o.detail == ObjectDetail::automatic ||
-                           (o.detail == ObjectDetail::scene && scene.detail == Detail::automatic);
+    const bool automatic = is_automatic(scene, o);
     o.detail = automatic ? ObjectDetail::automatic : ObjectDetail::fixed;
-    if (!automatic || !resolvable(o.shape.kind)) continue;
+    if (!automatic || auto_parameters(o.shape.kind).empty()) continue;
     const glm::dmat4 modelview = view * model_matrix(o.transform);
     const double stretch = spectral_norm(modelview);
     const Bounds b = bounds(o.shape);
