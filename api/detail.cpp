@@ -2,7 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
+#include "api/lighting.h"
 #include "api/limits.h"
 
 namespace glint {
@@ -43,6 +46,7 @@ Bounds bounds(const Shape& s) {
     case ShapeKind::cone: return {{0, 0, s.height / 2}, std::hypot(s.base, s.height / 2)};
     case ShapeKind::cylinder: return {{0, 0, s.height / 2}, std::hypot(s.radius, s.height / 2)};
     case ShapeKind::disk: return {{0, 0, 0}, s.outer_radius};
+    case ShapeKind::square: return {{0.5, 0.5, 0}, std::sqrt(0.5)};
     default: return {};
   }
 }
@@ -71,6 +75,122 @@ void choose(Shape& s, double error) {
     case ShapeKind::square: s.subdivisions = {1, 1}; break;
     default: break;
   }
+}
+
+// ---- a square lit per vertex ----------------------------------------------
+//
+// A flat square has no geometric error, but lit per vertex (flat, smooth) it
+// needs vertices where the lighting changes: a spotlight that lands inside a
+// 1 x 1 square is not seen at all. SquareLighting evaluates the equation
+// (api/lighting.h) at points (u, v) of the unit square, remembered, and
+// predicts what n x n subdivisions would draw there: the contract's triangles
+// (v00, v10, v11), (v00, v11, v01), interpolated (smooth: linear over each
+// triangle in object space, which is what perspective-correct interpolation
+// is) or the last vertex's colour (flat). Colours are compared after the
+// clamp, in 8-bit levels, the largest channel.
+class SquareLighting {
+ public:
+  SquareLighting(const Scene& scene, const Object& object, const glm::dmat4& modelview,
+                 const std::vector<EyeLight>& lights)
+      : scene_(scene), lights_(lights), modelview_(modelview) {
+    const glm::dmat3 linear(modelview);
+    normal_ = glm::transpose(glm::inverse(linear)) * glm::dvec3(0, 0, 1);
+    // Which side faces the viewer (as the reference renderer decides it).
+    const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(0.5, 0.5, 0, 1));
+    const glm::dvec3 toward = scene.camera.projection == Projection::perspective
+                                  ? -centre
+                                  : glm::dvec3(0, 0, 1);
+    const double winding = glm::determinant(linear) < 0 ? -1 : 1;
+    const bool back = glm::dot(winding * normal_, toward) < 0 && scene.light_model.two_side;
+    material_ = back ? &object.back_material : &object.material;
+    if (back) normal_ = -normal_;
+  }
+
+  // The mean error over an m x m lattice (m a multiple of n) of drawing the
+  // square with n x n subdivisions, flat or smooth.
+  double mean_error(int n, int m, bool flat) {
+    double sum = 0;
+    const int step = m / n;
+    for (int b = 0; b <= m; ++b) {
+      for (int a = 0; a <= m; ++a) {
+        const int i = std::min(a / step, n - 1), j = std::min(b / step, n - 1);
+        const double s = static_cast<double>(a - i * step) / step;
+        const double t = static_cast<double>(b - j * step) / step;
+        const glm::dvec3 v00 = at(i * step, j * step, m), v11 = at((i + 1) * step, (j + 1) * step, m);
+        glm::dvec3 predicted;
+        if (s >= t) {  // (v00, v10, v11)
+          const glm::dvec3 v10 = at((i + 1) * step, j * step, m);
+          predicted = flat ? v11 : (1 - s) * v00 + (s - t) * v10 + t * v11;
+        } else {  // (v00, v11, v01)
+          const glm::dvec3 v01 = at(i * step, (j + 1) * step, m);
+          predicted = flat ? v01 : (1 - t) * v00 + (t - s) * v01 + s * v11;
+        }
+        const glm::dvec3 d = glm::abs(glm::clamp(predicted, 0.0, 1.0) - glm::clamp(at(a, b, m), 0.0, 1.0));
+        sum += 255 * std::max({d.r, d.g, d.b});
+      }
+    }
+    return sum / ((m + 1.0) * (m + 1.0));
+  }
+
+ private:
+  // The per-vertex colour (primary + secondary, each clamped as GL clamps
+  // them) at lattice point (a, b) of an m x m lattice.
+  glm::dvec3 at(int a, int b, int m) {
+    const int scale = kFinest / m;
+    std::optional<glm::dvec3>& memo = memo_[(b * scale) * (kFinest + 1) + a * scale];
+    if (!memo) {
+      const glm::dvec4 point(static_cast<double>(a) / m, static_cast<double>(b) / m, 0, 1);
+      const LitColor lit = light_point(scene_.light_model, lights_, *material_,
+                                       glm::dvec3(modelview_ * point), normal_);
+      memo = glm::dvec3(lit.primary) + lit.secondary;
+    }
+    return *memo;
+  }
+
+ public:
+  static constexpr int kFinest = 32;  // the finest lattice measured
+
+ private:
+  const Scene& scene_;
+  const std::vector<EyeLight>& lights_;
+  glm::dmat4 modelview_;
+  glm::dvec3 normal_;
+  const Material* material_ = nullptr;
+  std::vector<std::optional<glm::dvec3>> memo_ =
+      std::vector<std::optional<glm::dvec3>>((kFinest + 1) * (kFinest + 1));
+};
+
+// The square's subdivisions for per-vertex lighting: the fewest n x n, n a
+// power of two, whose mean error (above) is at most maxShadingError levels,
+// each judged on a lattice twice as fine (and at least 16 x 16: a spot
+// narrower than 1/16 of the square may be missed). Up to 16 it is measured;
+// past it the error of 16 is extrapolated as falling like 1/n (what a sharp
+// spot edge gives, measured: 2.87, 1.33, 0.69, 0.35 levels at 16, 32, 64,
+// 128 for the sweep's spotlight; smooth changes fall faster), so the work
+// stays bounded (at most 33 x 33 evaluations). Capped at
+// kMaxShadingSubdivisions, and where cells would be under 2 pixels across the
+// bounding sphere's diameter projected at its nearest point (an upper bound
+// on the square's extent, so cells may end up nearer 1 pixel).
+int square_shading_subdivisions(const Scene& scene, const Object& object,
+                                const glm::dmat4& modelview, const std::vector<EyeLight>& lights,
+                                double pixels_across) {
+  int cap = kMaxShadingSubdivisions;
+  while (cap > 1 && cap * 2 > pixels_across) cap /= 2;
+  if (cap == 1 || lights.empty()) return 1;
+  SquareLighting lighting(scene, object, modelview, lights);
+  const bool flat = object.shade_model == ShadeModel::flat;
+  const double target = scene.max_shading_error;
+  constexpr int kMeasured = SquareLighting::kFinest / 2;
+  for (int n = 1; n <= cap; n *= 2) {
+    const double error = lighting.mean_error(n, std::max(2 * n, 16), flat);
+    if (error <= target) return n;
+    if (n == kMeasured) {
+      const double wanted = n * error / target;
+      while (n < cap && n < wanted) n *= 2;
+      return n;
+    }
+  }
+  return cap;
 }
 
 }  // namespace
@@ -123,6 +243,7 @@ double pixels_per_unit(const Scene& scene, const glm::dvec3& centre, double radi
 Scene resolve_detail(const Scene& scene) {
   Scene out = scene;
   const glm::dmat4 view = view_matrix(scene.camera);
+  std::optional<std::vector<EyeLight>> lights;  // only if a square needs them
   for (Object& o : out.objects) {
     const bool automatic = is_automatic(scene, o);
     o.detail = automatic ? ObjectDetail::automatic : ObjectDetail::fixed;
@@ -133,6 +254,11 @@ Scene resolve_detail(const Scene& scene) {
     const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(b.centre, 1));
     const double scale = stretch * pixels_per_unit(scene, centre, stretch * b.radius);
     choose(o.shape, scale > 0 ? scene.max_pixel_error / scale : 1e300);
+    if (o.shape.kind == ShapeKind::square && o.shade_model != ShadeModel::phong) {
+      if (!lights) lights = eye_lights(scene);
+      const int n = square_shading_subdivisions(scene, o, modelview, *lights, 2 * b.radius * scale);
+      o.shape.subdivisions = {n, n};
+    }
   }
   return out;
 }

@@ -11,6 +11,7 @@ inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS in OpenGL 2.1
 inline constexpr double kMaxShininess = 128;
 inline constexpr double kMaxSpotExponent = 128;
 inline constexpr double kMaxSpotCutoffDeg = 90;  // or exactly 180
+inline constexpr int kMaxShadingSubdivisions = 128;  // detail "auto" for a square lit per vertex
 inline constexpr int kMaxTessellation = 1024;    // slices, stacks, sides, rings, loops, subdivisions
 inline constexpr int kMaxGluSlices = 239;        // gluCylinder, gluDisk: GLU's CACHE_SIZE - 1
 

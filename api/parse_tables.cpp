@@ -67,6 +67,12 @@ constexpr Field<Scene> kSceneFields[] = {
                      "of the image (default 0.5)",
       .min = 0, .min_exclusive = true},
      &Scene::max_pixel_error},
+    {{.name = "maxShadingError", .type = T::number,
+      .description = "glint: with detail auto, the mean error in 8-bit levels allowed from "
+                     "lighting a square per vertex (flat, smooth) rather than per pixel: its "
+                     "subdivisions are chosen for it (default 1)",
+      .min = 0, .min_exclusive = true},
+     &Scene::max_shading_error},
     {{.name = "shadeModel", .type = T::string, .gl_name = "glShadeModel",
       .description = "flat, smooth (Gouraud) or phong (per fragment); objects may override",
       .enum_values = kShadeModelNames},

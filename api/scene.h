@@ -148,6 +148,7 @@ struct Scene {
   RendererKind renderer = RendererKind::gl;
   Detail detail = Detail::fixed;  // glint: the objects' default
   double max_pixel_error = 0.5;   // glint: what detail "auto" keeps the geometric error under
+  double max_shading_error = 1;   // glint: what it keeps a square's per-vertex lighting error under (mean, 8-bit levels)
   ShadeModel shade_model = ShadeModel::smooth;
   Camera camera;
   LightModel light_model;

@@ -31,6 +31,7 @@ TEST(Detail, SceneAndObjectLevels) {
 TEST(Detail, RejectsBadValues) {
   for (const char* text : {R"({"detail": "high"})", R"({"maxPixelError": 0})",
                            R"({"maxPixelError": -1})", R"({"maxPixelError": "1"})",
+                           R"({"maxShadingError": 0})", R"({"maxShadingError": -2})",
                            R"({"objects": [{"shape": "sphere", "detail": "automatic"}]})"}) {
     const ParseResult r = parse(text);
     EXPECT_FALSE(r.ok()) << text;
@@ -90,6 +91,48 @@ TEST(Detail, TriangleLimitCountsWhatAutoChooses) {
   EXPECT_EQ(r.problems[0].pointer, "/objects");
   EXPECT_EQ(r.problems[0].code, "too_many_triangles");
   EXPECT_NE(r.problems[0].message.find("got 10475520"), std::string::npos) << r.problems[0].message;
+}
+
+// A square lit per vertex under auto: subdivided where the lighting changes
+// across it (a spotlight inside it), not where it does not.
+std::string spot_square(const std::string& extra) {
+  return R"({"width": 256, "height": 256, "detail": "auto",
+      "camera": {"eye": [0, 0, 6], "fovy": 30}, "lightModel": {"ambient": 0.1},
+      "lights": [{"position": [0, 0, 1.5, 1], "spotDirection": [0, 0, -1], "spotCutoff": 25,
+                  "spotExponent": 4, "diffuse": 0.9, "specular": 0.3}],
+      "objects": [{"shape": "square", "material": {"color": 0.8, "specular": 0.3, "shininess": 20},
+                   "transform": [{"translate": [-1.6, -1.6, 0]}, {"scale": [3.2, 3.2, 1]}]}])" +
+         extra + "}";
+}
+
+int subdivisions(const std::string& text) {
+  const Shape& s = resolve_detail(parse_ok(text)).objects[0].shape;
+  EXPECT_EQ(s.subdivisions[0], s.subdivisions[1]);
+  return s.subdivisions[0];
+}
+
+TEST(DetailShading, SpotOnASquareLitPerVertex) {
+  const int smooth = subdivisions(spot_square(R"(, "shadeModel": "smooth")"));
+  const int flat = subdivisions(spot_square(R"(, "shadeModel": "flat")"));
+  // Measured: 64 (smooth) and 128 (flat) for the default mean of 1 level;
+  // tests/renderer/detail_shading_test.cpp renders them against the reference.
+  EXPECT_GE(smooth, 32);
+  EXPECT_LE(smooth, 128);
+  EXPECT_GE(flat, smooth);  // constant per triangle: a worse predictor
+  EXPECT_LT(subdivisions(spot_square(R"(, "shadeModel": "smooth", "maxShadingError": 4)")), smooth);
+  EXPECT_EQ(subdivisions(spot_square(R"(, "shadeModel": "phong")")), 1);  // lit per pixel
+}
+
+TEST(DetailShading, NothingToSeeNoSubdivisions) {
+  // A directional light with an infinite viewer lights a plane uniformly.
+  EXPECT_EQ(subdivisions(R"({"detail": "auto", "lights": [{"position": [0.3, 0.2, 1, 0]}],
+      "objects": [{"shape": "square", "transform": [{"translate": [-0.5, -0.5, 0]}]}]})"), 1);
+  EXPECT_EQ(subdivisions(R"({"detail": "auto", "lights": [],
+      "objects": [{"shape": "square"}]})"), 1);
+  // The same spot scene 16 pixels wide: no cells much under a pixel (the
+  // cap uses the bounding sphere at its nearest point, 36 px across here).
+  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth", "width": 16, "height": 16)")), 16);
+  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth", "width": 4, "height": 4)")), 4);
 }
 
 }  // namespace

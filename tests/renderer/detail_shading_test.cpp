@@ -1,0 +1,61 @@
+// detail "auto" on a square lit per vertex (api/detail.h): the subdivisions it
+// chooses for maxShadingError, rendered by GL and compared with the exact
+// reference renderer. The spotlight scene is the sweep's (bench/sweep).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "api/detail.h"
+#include "api/parse.h"
+#include "renderer/reference_renderer.h"
+#include "tests/renderer/shared_renderer.h"
+
+namespace glint {
+namespace {
+
+Scene spot_square(const char* shade, const char* detail) {
+  const std::string text = std::string(R"({"width": 256, "height": 256, "shadeModel": ")") + shade +
+                           R"(", "detail": ")" + detail + R"(",
+      "camera": {"eye": [0, 0, 6], "fovy": 30}, "lightModel": {"ambient": 0.1},
+      "lights": [{"position": [0, 0, 1.5, 1], "spotDirection": [0, 0, -1], "spotCutoff": 25,
+                  "spotExponent": 4, "diffuse": 0.9, "specular": 0.3}],
+      "objects": [{"shape": "square", "material": {"color": 0.8, "specular": 0.3, "shininess": 20},
+                   "transform": [{"translate": [-1.6, -1.6, 0]}, {"scale": [3.2, 3.2, 1]}]}]})";
+  ParseResult result = parse_scene_text(text);
+  if (!result.ok()) throw std::runtime_error("bad test scene: " + to_string(result.problems[0]));
+  return *result.scene;
+}
+
+// Mean |GL - reference| over RGB, in 8-bit levels (the square fills the view).
+double mean_error(const Image& a, const Image& b) {
+  double sum = 0;
+  for (std::size_t p = 0; p < a.rgba8.size(); p += 4)
+    for (int c = 0; c < 3; ++c) sum += std::abs(int{a.rgba8[p + c]} - int{b.rgba8[p + c]});
+  return sum / (3.0 * static_cast<double>(a.rgba8.size() / 4));
+}
+
+// The default target is a mean of 1 level over the square. The image's mean
+// error adds what the estimate leaves out (the square's own edges at one
+// sample, the reference's supersampling), so the bound is 1.5 levels; measured
+// 0.93 (smooth, 64 x 64) and 0.91 (flat, 128 x 128). Without the shading
+// criterion auto gave this square 1 x 1: about 24 levels (asserted too, so the
+// scene keeps testing what it should).
+TEST(DetailShading, AutoMeetsTheShadingTargetAgainstTheReference) {
+  const Image reference = render_reference(spot_square("phong", "fixed"), {.supersample = 4});
+  for (const char* shade : {"smooth", "flat"}) {
+    const Scene automatic = spot_square(shade, "auto");
+    const Image image = test::shared_renderer().render(automatic);
+    const double error = mean_error(image, reference);
+    const Image unsubdivided = test::shared_renderer().render(spot_square(shade, "fixed"));
+    const double before = mean_error(unsubdivided, reference);
+    std::printf("[ shading  ] %-6s auto %3d x %-3d mean %.3f levels (1 x 1: %.3f)\n", shade,
+                resolve_detail(automatic).objects[0].shape.subdivisions[0],
+                resolve_detail(automatic).objects[0].shape.subdivisions[1], error, before);
+    EXPECT_LE(error, 1.5) << shade;
+    EXPECT_GT(before, 10) << shade;
+  }
+}
+
+}  // namespace
+}  // namespace glint
