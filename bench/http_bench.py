@@ -9,7 +9,10 @@ bench/scenes/sphere-64x32-1light.json:
     (glint_bench's pipeline/sphere-64x32-1light/<size>, run in this same
     invocation): overhead = HTTP median / in-process median;
   - throughput: images/s with several concurrent keep-alive clients for a
-    fixed time, 1 and 2 workers, and their ratio.
+    fixed time, 1 and 2 workers, and their ratio;
+  - where a request's time goes: the medians of its Server-Timing parts, the
+    worker round trip (the rest of the server's total) and HTTP + client (the
+    rest of the client's time).
 
 Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 
@@ -80,10 +83,13 @@ class Server:
             self.process.wait(timeout=5)
 
 
-def post(connection, body):
+def post(connection, body, timings=None):
     connection.request("POST", "/v1/render", body=body, headers={"Content-Type": "application/json"})
     response = connection.getresponse()
     data = response.read()
+    if timings is not None:  # Server-Timing: parse;dur=0.020, queue;dur=0.055, ...
+        for name, ms in re.findall(r"(\w+);dur=([\d.]+)", response.getheader("Server-Timing", "")):
+            timings.setdefault(name, []).append(float(ms))
     return response.status, data
 
 
@@ -107,17 +113,18 @@ def latency(port, size, requests):
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
     for _ in range(3):  # every worker's programs, meshes and framebuffer made
         post(connection, scene_body(size))
-    times = []
+    times, timings = [], {}
     for _ in range(requests):
         body = scene_body(size)
         start = time.perf_counter()
-        status, _ = post(connection, body)
+        status, _ = post(connection, body, timings)
         times.append((time.perf_counter() - start) * 1000)
         if status != 200:
             sys.exit(f"http_bench: status {status}")
     connection.close()
     times.sort()
-    return statistics.median(times), times[int(0.9 * (len(times) - 1))]
+    breakdown = {name: statistics.median(values) for name, values in timings.items()}
+    return statistics.median(times), times[int(0.9 * (len(times) - 1))], breakdown
 
 
 def throughput(port, size, clients, seconds):
@@ -169,15 +176,17 @@ def main():
     glint = os.path.join(args.build, "server", "glint")
     bench = os.path.join(args.build, "bench", "glint_bench")
 
-    results = {}
+    results, breakdowns = {}, {}
     for workers in (1, 2):
         server = Server(glint, workers)
         try:
             wait_ready(server.port, scene_body(256))
             for size in SIZES:
-                med, p90 = latency(server.port, size, args.requests)
+                med, p90, breakdown = latency(server.port, size, args.requests)
                 rate, errors = throughput(server.port, size, args.clients, args.seconds)
                 results[(workers, size)] = (med, p90, rate, errors)
+                if workers == 1:
+                    breakdowns[size] = (med, breakdown)
                 print(f"workers={workers} {size}^2: latency median {med:.2f} ms p90 {p90:.2f} ms, "
                       f"{rate:.1f} images/s ({errors} errors)", flush=True)
         finally:
@@ -192,6 +201,19 @@ def main():
         _, _, rate2, _ = results[(2, size)]
         print(f"| {size}² | {local[size]:.2f} | {med1:.2f} | {med1 / local[size]:.2f} | "
               f"{rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} |")
+
+    # Where a request's time goes (1 worker, medians of each Server-Timing
+    # part; the rest of the server's total is the worker round trip: the job
+    # and the PNG through the socketpair, and the wake-ups; the rest of the
+    # client's time is HTTP on loopback and this client).
+    print("\n| size | parse | queue | render + readback + encode | worker round trip | HTTP + client | client total |")
+    print("|---|---|---|---|---|---|---|")
+    for size in SIZES:
+        wall, t = breakdowns[size]
+        work = t["render"] + t["readback"] + t["encode"]
+        trip = t["total"] - t["parse"] - t["queue"] - work
+        print(f"| {size}² | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
+              f"{wall - t['total']:.3f} | {wall:.3f} |")
 
 
 if __name__ == "__main__":

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <thread>
 
+#include "renderer/allocator.h"
 #include "server/http_server.h"
 #include "server/service.h"
 
@@ -47,6 +48,10 @@ int run_serve_command(int argc, char** argv) {
     return 2;
   }
   sigset_t signals = take_over_signals();
+  // The PNGs that come back from the workers are fresh buffers of up to a few
+  // hundred KB per request: keep freed memory here too (the worker round trip
+  // at 1024x1024 measured 1.02 ms without, 0.47 ms with; docs/PERFORMANCE.md).
+  keep_freed_memory();
 
   // Set up: bind first (a taken port fails fast), then start the workers.
   Service service(std::get<ServeOptions>(parsed));
