@@ -135,5 +135,25 @@ TEST(DetailShading, NothingToSeeNoSubdivisions) {
   EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth", "width": 4, "height": 4)")), 4);
 }
 
+// The side the viewer sees decides the material judged: the square turned
+// away (rotated 180° about y, so its back faces the eye) with a black front
+// and a lit back subdivides only when lightModel.twoSide lights the back.
+TEST(DetailShading, JudgesTheMaterialOfTheSideInView) {
+  const auto scene = [](bool two_side) {
+    return std::string(R"({"width": 256, "height": 256, "detail": "auto", "shadeModel": "smooth",
+      "camera": {"eye": [0, 0, 6], "fovy": 30},
+      "lightModel": {"ambient": 0, "twoSide": )") + (two_side ? "true" : "false") + R"(},
+      "lights": [{"position": [0, 0, 1.5, 1], "spotDirection": [0, 0, -1], "spotCutoff": 25,
+                  "spotExponent": 4, "diffuse": 0.9, "specular": 0.3}],
+      "objects": [{"shape": "square",
+                   "material": {"ambient": 0, "diffuse": 0, "specular": 0},
+                   "backMaterial": {"color": 0.8, "specular": 0.3, "shininess": 20},
+                   "transform": [{"rotate": [180, 0, 1, 0]}, {"translate": [-1.6, -1.6, 0]},
+                                 {"scale": [3.2, 3.2, 1]}]}]})";
+  };
+  EXPECT_GE(subdivisions(scene(true)), 32);
+  EXPECT_EQ(subdivisions(scene(false)), 1);  // one-sided: the black front's lighting, everywhere 0
+}
+
 }  // namespace
 }  // namespace glint
