@@ -9,6 +9,8 @@
 #include "api/detail.h"
 #include "api/parse.h"
 #include "renderer/reference_renderer.h"
+#include "api/limits.h"
+#include "tests/renderer/conformance_scenes.h"
 #include "tests/renderer/shared_renderer.h"
 
 namespace glint {
@@ -55,6 +57,50 @@ TEST(DetailShading, AutoMeetsTheShadingTargetAgainstTheReference) {
     EXPECT_LE(error, 1.5) << shade;
     EXPECT_GT(before, 10) << shade;
   }
+}
+
+}  // namespace
+}  // namespace glint
+
+namespace glint {
+namespace {
+
+bool power_of_two(int n) { return n >= 1 && (n & (n - 1)) == 0; }
+
+// Over the random conformance scenes (lights of every kind, local viewer,
+// two-sided, separate specular, random transforms), switched to auto and to
+// flat or smooth: the choice is deterministic, every square's subdivisions
+// are a power of two in [1, 128], and a smaller maxShadingError never
+// chooses fewer.
+TEST(DetailShading, RandomScenesAreDeterministicAndMonotonic) {
+  int squares = 0, subdivided = 0;
+  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+    Scene s = test::random_scene(seed);
+    s.detail = Detail::automatic;
+    s.objects.push_back(s.objects.front());
+    s.objects.back().shape = default_shape(ShapeKind::square);  // one square at least
+    for (Object& o : s.objects) {
+      o.detail = ObjectDetail::scene;
+      o.shade_model = seed % 2 ? ShadeModel::smooth : ShadeModel::flat;
+    }
+    const Scene a = resolve_detail(s), b = resolve_detail(s);
+    ASSERT_EQ(a, b) << "seed " << seed;
+    Scene strict = s;
+    strict.max_shading_error = s.max_shading_error / 4;
+    const Scene c = resolve_detail(strict);
+    for (std::size_t i = 0; i < a.objects.size(); ++i) {
+      if (a.objects[i].shape.kind != ShapeKind::square) continue;
+      const auto n = a.objects[i].shape.subdivisions;
+      ++squares;
+      subdivided += n[0] > 1;
+      EXPECT_EQ(n[0], n[1]) << "seed " << seed;
+      EXPECT_TRUE(power_of_two(n[0]) && n[0] <= kMaxShadingSubdivisions) << "seed " << seed << ": " << n[0];
+      EXPECT_GE(c.objects[i].shape.subdivisions[0], n[0]) << "seed " << seed;
+    }
+  }
+  std::printf("[ shading  ] %d random squares, %d subdivided\n", squares, subdivided);
+  EXPECT_GT(subdivided, 0);
+  EXPECT_LT(subdivided, squares);  // uniform lighting stays 1 x 1 somewhere
 }
 
 }  // namespace
