@@ -16,6 +16,6 @@ endif()
 # validate, or if the server's PNG is not byte for byte the in-process one.
 if(BUILD_TESTING)
   add_test(NAME glint_sweep_smoke
-           COMMAND glint_sweep --runs 1 --scene spotlight --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
+           COMMAND glint_sweep --runs 1 --passes 1 --scene spotlight --out ${CMAKE_CURRENT_BINARY_DIR}/smoke)
   set_tests_properties(glint_sweep_smoke PROPERTIES TIMEOUT 300)
 endif()

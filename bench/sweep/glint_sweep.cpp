@@ -1,7 +1,8 @@
 // glint_sweep (issue 5, item 3): the speed-accuracy trade, measured.
 //
 // On four canonical scenes it sweeps shade model x tessellation (fixed levels
-// and detail "auto" at maxPixelError 0.5 and 0.25) x samples x image size,
+// and detail "auto" at maxPixelError 0.5 and 0.25, with maxShadingError twice
+// that: 1 and 0.5 levels) x samples x image size,
 // and for every setting records the median in-process time of Renderer::render
 // (render + readback) and of render + encode, the median end-to-end time of
 // POST /v1/render to a `glint serve` it starts on loopback (one worker, image
@@ -183,6 +184,7 @@ json setting_document(const CanonicalScene& scene, const Setting& s) {
   if (s.automatic()) {
     document["detail"] = "auto";
     document["maxPixelError"] = s.max_pixel_error;
+    document["maxShadingError"] = 2 * s.max_pixel_error;  // the default 1 at 0.5
   }
   for (json& object : document["objects"]) {
     object.erase("shadeModel");  // the sweep's shade model for every object
@@ -261,11 +263,11 @@ class HttpTimer {
     client_.set_tcp_nodelay(true);
   }
 
-  // The median time of `runs` POST /v1/render of the scene (request sent to
-  // the whole PNG received), after one untimed request whose PNG must be
-  // byte for byte `expected_png` (what this process rendered and encoded).
-  double median_ms(const json& document, const glint::Scene& parsed,
-                   const std::vector<std::uint8_t>& expected_png, int runs) {
+  // The times of `runs` POST /v1/render of the scene (request sent to the
+  // whole PNG received), after one untimed request whose PNG must be byte for
+  // byte `expected_png` (what this process rendered and encoded).
+  std::vector<double> times(const json& document, const glint::Scene& parsed,
+                            const std::vector<std::uint8_t>& expected_png, int runs) {
     const std::string warm = post(unique(document, parsed));
     if (warm.size() != expected_png.size() ||
         std::memcmp(warm.data(), expected_png.data(), warm.size()) != 0)
@@ -277,7 +279,7 @@ class HttpTimer {
       post(body);
       times.push_back(ms_since(t0));
     }
-    return median(times);
+    return times;
   }
 
  private:
@@ -427,7 +429,8 @@ void write_summary(const std::filesystem::path& path,
 
 struct Options {
   std::filesystem::path out = "docs/sweep";
-  int runs = 15;
+  int runs = 15;   // timed runs per setting, in total
+  int passes = 3;  // over all of a scene and size's settings, runs / passes each
   int ref_supersample = 8;
   bool large = false;  // adds 512x512
   bool http = true;    // also time POST /v1/render end to end
@@ -450,12 +453,14 @@ Options parse_options(int argc, char** argv) {
       options.ref_supersample = std::max(1, std::stoi(value()));
     } else if (arg == "--large") {
       options.large = true;
+    } else if (arg == "--passes") {
+      options.passes = std::max(1, std::stoi(value()));
     } else if (arg == "--no-http") {
       options.http = false;
     } else if (arg == "--scene") {
       options.only.push_back(value());
     } else {
-      std::cerr << "usage: glint_sweep [--out DIR] [--runs N] [--ref-supersample N] [--large] "
+      std::cerr << "usage: glint_sweep [--out DIR] [--runs N] [--passes N] [--ref-supersample N] [--large] "
                    "[--no-http] [--scene sphere|spotlight|teddy|torus8]...\n";
       std::exit(arg == "--help" ? 0 : 2);
     }
@@ -474,7 +479,8 @@ int main(int argc, char** argv) try {
   glint::Renderer renderer;
   const glint::Limits limits = renderer.gl_limits();
   std::cerr << "glint_sweep: " << renderer.info().gl_renderer << ", max samples "
-            << renderer.info().max_samples << ", " << options.runs << " runs per setting\n";
+            << renderer.info().max_samples << ", " << options.runs << " runs per setting in "
+            << options.passes << " passes\n";
   std::optional<HttpTimer> http;
   if (options.http) http.emplace();
 
@@ -505,38 +511,59 @@ int main(int argc, char** argv) try {
           for (const int level : scene.levels) settings.push_back({shade, level, 0, samples, size});
           for (const double e : auto_errors) settings.push_back({shade, 0, e, samples, size});
         }
-      for (const Setting& s : settings) {
-        const glint::Scene parsed = parse(setting_document(scene, s), limits);
-        glint::RenderStats stats;
-        glint::Image image = renderer.render(parsed, &stats);  // warm: programs, meshes
-        std::vector<double> gl, call, call_encode;
-        std::vector<std::uint8_t> png;
-        for (int run = 0; run < options.runs; ++run) {
-          const auto t0 = Clock::now();
-          image = renderer.render(parsed, &stats);
-          const double render_ms = ms_since(t0);
-          const auto t1 = Clock::now();
-          png = glint::encode_image(image);
-          const double encode_ms = ms_since(t1);
-          if (png.empty()) throw std::runtime_error("empty PNG");
-          gl.push_back(stats.timings.render_ms + stats.timings.readback_ms);
-          call.push_back(render_ms);
-          call_encode.push_back(render_ms + encode_ms);
+      // Timed in passes over all of this scene and size's settings, a share
+      // of the runs each, so that the shared machine's slow drifts spread
+      // over every setting instead of landing on a few.
+      struct Samples {
+        std::vector<double> gl, call, call_encode, http;
+      };
+      std::vector<Samples> samples(settings.size());
+      std::vector<Row> measured(settings.size());
+      const int per_pass = std::max(1, options.runs / options.passes);
+      for (int pass = 0; pass < options.passes; ++pass) {
+        for (std::size_t k = 0; k < settings.size(); ++k) {
+          const Setting& s = settings[k];
+          const json document = setting_document(scene, s);
+          const glint::Scene parsed = parse(document, limits);
+          glint::RenderStats stats;
+          glint::Image image = renderer.render(parsed, &stats);  // warm: programs, meshes
+          std::vector<std::uint8_t> png;
+          Samples& t = samples[k];
+          for (int run = 0; run < per_pass; ++run) {
+            const auto t0 = Clock::now();
+            image = renderer.render(parsed, &stats);
+            const double render_ms = ms_since(t0);
+            const auto t1 = Clock::now();
+            png = glint::encode_image(image);
+            const double encode_ms = ms_since(t1);
+            if (png.empty()) throw std::runtime_error("empty PNG");
+            t.gl.push_back(stats.timings.render_ms + stats.timings.readback_ms);
+            t.call.push_back(render_ms);
+            t.call_encode.push_back(render_ms + encode_ms);
+          }
+          if (http) {
+            const std::vector<double> times = http->times(document, parsed, png, per_pass);
+            t.http.insert(t.http.end(), times.begin(), times.end());
+          }
+          if (pass > 0) continue;
+          Row& row = measured[k];
+          row.scene = scene.name;
+          row.shade = s.shade;
+          row.tess = tess_label(scene, s);
+          row.size = size;
+          row.samples = s.samples;
+          row.level = s.level;
+          row.automatic = s.automatic();
+          row.triangles = stats.triangles;
+          row.error = image_error(image, reference);
         }
-        Row row;
-        row.scene = scene.name;
-        row.shade = s.shade;
-        row.tess = tess_label(scene, s);
-        row.size = size;
-        row.samples = s.samples;
-        row.level = s.level;
-        row.automatic = s.automatic();
-        row.triangles = stats.triangles;
-        row.gl_ms = median(gl);
-        row.call_ms = median(call);
-        row.call_encode_ms = median(call_encode);
-        if (http) row.http_ms = http->median_ms(setting_document(scene, s), parsed, png, options.runs);
-        row.error = image_error(image, reference);
+      }
+      for (std::size_t k = 0; k < settings.size(); ++k) {
+        Row& row = measured[k];
+        row.gl_ms = median(samples[k].gl);
+        row.call_ms = median(samples[k].call);
+        row.call_encode_ms = median(samples[k].call_encode);
+        if (http) row.http_ms = median(samples[k].http);
         rows.push_back(row);
       }
     }
