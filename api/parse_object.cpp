@@ -260,9 +260,9 @@ void check_auto_parameters(Context& ctx, const std::string& pointer,
   for (const std::string_view name : auto_parameters(kind)) {
     if (!contains(present, name)) continue;
     ctx.report(child(pointer, name), "conflicts_with_detail",
-               "expected no " + std::string(name) + " on an object whose detail is \"auto\" (it " +
-                   "chooses them from the projected size; remove it, or set " + pointer +
-                   "/detail to \"fixed\"), got " + describe(value.at(std::string(name))));
+               "expected no " + std::string(name) + " on an object whose detail is \"auto\" (auto " +
+                   "chooses it; remove it, or set " + pointer + "/detail to \"fixed\"), got " +
+                   describe(value.at(std::string(name))));
   }
 }
 
