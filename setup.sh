@@ -14,7 +14,7 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev
 )
-TEST_PACKAGES=(curl chromium nginx python3)
+TEST_PACKAGES=(curl chromium nginx python3 procps)  # procps: pgrep, for the scale-out test
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is
 # installed (a newer Node with its own npm conflicts with Debian's npm).
 command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)
