@@ -1,10 +1,12 @@
 // The canonical form: every field of the model, defaults applied, written
 // through the same tables the validator reads (api/schema.h), so that nothing
 // the parser accepts can be left out. Colours are always 4 numbers, materials
-// are inlined, objects carry only their shape kind's parameters, transform steps stay
+// are inlined, objects carry only their shape kind's parameters (less those
+// detail "auto" chooses), transform steps stay
 // steps (scale always as 3 numbers). Keys come out sorted (nlohmann::json).
 #include "api/canonical.h"
 
+#include "api/detail.h"
 #include "api/parse_internal.h"
 #include "api/schema.h"
 
@@ -53,9 +55,14 @@ json step_json(const TransformStep& step) {
   return {{std::string(spec.name), values}};
 }
 
-json object_json(const Object& object) {
+json object_json(const Scene& scene, const Object& object) {
   json out = detail::fields_json(object_fields(), object);
   add_shape(out, object.shape);
+  // Under detail "auto" what auto chooses is not part of the scene: left out,
+  // so that the text parses back (an object's own auto may not give them) and
+  // counts that change nothing give the same text, hence the same ETag.
+  if (is_automatic(scene, object))
+    for (const std::string_view name : auto_parameters(object.shape.kind)) out.erase(std::string(name));
   out["transform"] = json::array();
   for (const TransformStep& step : object.transform) out["transform"].push_back(step_json(step));
   out["material"] = detail::fields_json(material_fields(), object.material);
@@ -74,7 +81,7 @@ json canonical_json(const Scene& scene) {
     out["lights"].push_back(detail::fields_json(light_fields(), light));
   out["materials"] = json::object();
   out["objects"] = json::array();
-  for (const Object& object : scene.objects) out["objects"].push_back(object_json(object));
+  for (const Object& object : scene.objects) out["objects"].push_back(object_json(scene, object));
   return out;
 }
 

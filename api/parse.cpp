@@ -190,6 +190,26 @@ void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& docum
                   object_problems.begin(), object_problems.end());
 }
 
+// Under detail "auto" the counts auto chooses are not the scene's (a
+// scene-wide auto overrides any an object gives): reset to the kind's
+// defaults, so that scenes drawn the same are equal, canonical text included.
+void reset_auto_parameters(Scene& scene) {
+  for (Object& object : scene.objects) {
+    if (!is_automatic(scene, object)) continue;
+    const std::span<const std::string_view> chosen = auto_parameters(object.shape.kind);
+    const Shape defaults = default_shape(object.shape.kind);
+    for (const Field<Shape>& field : shape_fields(object.shape.kind)) {
+      if (std::find(chosen.begin(), chosen.end(), field.spec.name) == chosen.end()) continue;
+      std::visit(
+          [&](auto member) {
+            if constexpr (!std::is_same_v<decltype(member), std::monostate>)
+              object.shape.*member = defaults.*member;
+          },
+          field.member);
+    }
+  }
+}
+
 template <class J>
 ParseResult parse_document(const J& document, const Limits& limits) {
   ParseResult result;
@@ -198,6 +218,7 @@ ParseResult parse_document(const J& document, const Limits& limits) {
   scene.png_compression = limits.default_png_compression;
   if (!expect_object(ctx, "", document)) return result;
   read_top_level(ctx, result.problems, document, scene);
+  reset_auto_parameters(scene);
   check_totals(ctx, result.problems, scene);
   cap_problems(result.problems);
   if (result.ok()) result.scene = std::move(scene);

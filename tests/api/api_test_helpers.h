@@ -66,6 +66,11 @@ inline std::vector<std::string> example_scenes() {
           "objects": [{"shape": "sphere", "radius": 2, "slices": 8, "stacks": 4,
                        "material": "red", "backMaterial": "glow", "shadeModel": "flat"},
                       {"shape": "cube", "size": 0.5, "material": {"diffuse": [0, 0, 1, 0.5]}}]})",
+      R"({"detail": "auto", "maxPixelError": 0.25, "maxShadingError": 2, "objects": [
+          {"shape": "sphere", "slices": 7}, {"shape": "square", "detail": "fixed", "subdivisions": [3, 2]},
+          {"shape": "cylinder", "stacks": 4}]})",
+      R"({"objects": [{"shape": "torus", "detail": "auto"}, {"shape": "square", "detail": "auto"},
+          {"shape": "disk", "detail": "auto", "loops": 3}]})",
       R"({"objects": [
           {"shape": "cone", "base": 0.5, "height": 2, "slices": 5, "stacks": 2},
           {"shape": "cylinder", "radius": 0.3, "height": 1.5, "slices": 7, "stacks": 3},

@@ -187,6 +187,20 @@ TEST(Canonical, EquivalentInputsGiveTheSameText) {
   same(R"({"shadeModel": "flat", "objects": [{"shape": "cube"}]})",
        R"({"shadeModel": "flat", "objects": [{"shape": "cube", "shadeModel": "flat"}]})");
   same(R"({"camera": {"eye": [0, -0.0, 5]}})", R"({"camera": {"eye": [0, 0, 5]}})");
+  // Under a scene-wide auto, counts auto chooses change nothing drawn.
+  same(R"({"detail": "auto", "objects": [{"shape": "sphere", "slices": 7, "stacks": 5}]})",
+       R"({"detail": "auto", "objects": [{"shape": "sphere"}]})");
+}
+
+// An object's own auto may not give what auto chooses, so the canonical text
+// must not write it either: the worker parses exactly that text.
+TEST(Canonical, AutoObjectsOmitWhatAutoChooses) {
+  const json canonical = canonical_json(parse_ok(
+      R"({"objects": [{"shape": "sphere", "detail": "auto"}, {"shape": "sphere", "slices": 9}]})"));
+  EXPECT_FALSE(canonical["objects"][0].contains("slices"));
+  EXPECT_FALSE(canonical["objects"][0].contains("stacks"));
+  EXPECT_EQ(canonical["objects"][1]["slices"], 9);
+  EXPECT_TRUE(parse_scene(canonical).ok());
 }
 
 TEST(Canonical, DifferentScenesGiveDifferentText) {

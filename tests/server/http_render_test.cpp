@@ -274,6 +274,21 @@ TEST_F(HttpRender, InfoReportsGlAndTheLimitsInForce) {
   for (const auto& worker : info["server"]["workers"]) EXPECT_GT(worker["pid"].get<int>(), 0);
 }
 
+// The worker parses the canonical text: an object's own "detail": "auto"
+// must survive it (the text leaves out what auto chooses), and the triangles
+// are what auto chose, not the fixed defaults' 32 x 16 sphere (960).
+TEST_F(HttpRender, PerObjectAutoRendersThroughTheWorker) {
+  auto client = server_->client();
+  auto res = post(client, R"({"width": 64, "height": 64, "background": 0.01,
+      "objects": [{"shape": "sphere", "detail": "auto"}]})");
+  ASSERT_TRUE(res);
+  ASSERT_EQ(res->status, 200) << res->body;
+  EXPECT_TRUE(is_png(res->body));
+  const std::string triangles = res->get_header_value("X-Glint-Triangles");
+  EXPECT_FALSE(triangles.empty());
+  EXPECT_NE(triangles, "960");
+}
+
 TEST_F(HttpRender, PresetSceneIsAValidScene) {
   auto client = server_->client();
   auto res = client.Get("/v1/presets/sphere");
