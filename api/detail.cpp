@@ -7,6 +7,7 @@
 
 #include "api/lighting.h"
 #include "api/limits.h"
+#include "api/triangle_count.h"
 
 namespace glint {
 namespace {
@@ -240,27 +241,56 @@ double pixels_per_unit(const Scene& scene, const glm::dvec3& centre, double radi
   return scene.height / (2 * half_height);  // square pixels: the same along x
 }
 
+namespace {
+
+// Gives one automatic object the counts auto chooses, in place.
+void resolve_object(const Scene& scene, const glm::dmat4& view,
+                    std::optional<std::vector<EyeLight>>& lights, Object& o) {
+  const glm::dmat4 modelview = view * model_matrix(o.transform);
+  const double stretch = spectral_norm(modelview);
+  const Bounds b = bounds(o.shape);
+  const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(b.centre, 1));
+  const double scale = stretch * pixels_per_unit(scene, centre, stretch * b.radius);
+  choose(o.shape, scale > 0 ? scene.max_pixel_error / scale : 1e300);
+  if (o.shape.kind == ShapeKind::square && o.shade_model != ShadeModel::phong) {
+    if (!lights) lights = eye_lights(scene);  // only if a square needs them
+    const int n = square_shading_subdivisions(scene, o, modelview, *lights, 2 * b.radius * scale);
+    o.shape.subdivisions = {n, n};
+  }
+}
+
+bool chooses_counts(const Scene& scene, const Object& o) {
+  return is_automatic(scene, o) && !auto_parameters(o.shape.kind).empty();
+}
+
+}  // namespace
+
 Scene resolve_detail(const Scene& scene) {
   Scene out = scene;
   const glm::dmat4 view = view_matrix(scene.camera);
-  std::optional<std::vector<EyeLight>> lights;  // only if a square needs them
+  std::optional<std::vector<EyeLight>> lights;
   for (Object& o : out.objects) {
     const bool automatic = is_automatic(scene, o);
     o.detail = automatic ? ObjectDetail::automatic : ObjectDetail::fixed;
-    if (!automatic || auto_parameters(o.shape.kind).empty()) continue;
-    const glm::dmat4 modelview = view * model_matrix(o.transform);
-    const double stretch = spectral_norm(modelview);
-    const Bounds b = bounds(o.shape);
-    const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(b.centre, 1));
-    const double scale = stretch * pixels_per_unit(scene, centre, stretch * b.radius);
-    choose(o.shape, scale > 0 ? scene.max_pixel_error / scale : 1e300);
-    if (o.shape.kind == ShapeKind::square && o.shade_model != ShadeModel::phong) {
-      if (!lights) lights = eye_lights(scene);
-      const int n = square_shading_subdivisions(scene, o, modelview, *lights, 2 * b.radius * scale);
-      o.shape.subdivisions = {n, n};
-    }
+    if (chooses_counts(scene, o)) resolve_object(scene, view, lights, o);
   }
   return out;
+}
+
+std::int64_t drawn_triangles(const Scene& scene) {
+  const glm::dmat4 view = view_matrix(scene.camera);
+  std::optional<std::vector<EyeLight>> lights;
+  std::int64_t total = 0;
+  for (const Object& o : scene.objects) {
+    if (!chooses_counts(scene, o)) {
+      total += triangle_count(o.shape);
+      continue;
+    }
+    Object resolved = o;  // an analytic shape: no mesh arrays to copy
+    resolve_object(scene, view, lights, resolved);
+    total += triangle_count(resolved.shape);
+  }
+  return total;
 }
 
 }  // namespace glint

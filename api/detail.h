@@ -17,6 +17,7 @@
 // image. The validator counts the triangles of the resolved scene.
 #pragma once
 
+#include <cstdint>
 #include <span>
 #include <string_view>
 
@@ -36,6 +37,10 @@ bool any_automatic(const Scene& scene);
 // The scene with every object of effective detail "auto" given its counts,
 // and every object's detail made explicit (fixed or automatic). Pure.
 Scene resolve_detail(const Scene& scene);
+
+// The triangles the scene draws: triangle_count() of every object's shape as
+// resolve_detail() would give it, without copying the scene.
+std::int64_t drawn_triangles(const Scene& scene);
 
 // Pixels per unit of eye-space length at the nearest point of a sphere of
 // eye-space centre `centre` and radius `radius` (the largest of x and y).

@@ -23,7 +23,7 @@ struct Limits {
   int max_height = 4096;
   std::int64_t max_pixels = 4096LL * 4096LL;
   int max_samples = 8;
-  std::int64_t max_triangles = 4'000'000;
+  std::int64_t max_triangles = 4'000'000;  // int64 max: not counted at all
   int default_png_compression = 1;  // what an absent pngCompression means on this server
 };
 

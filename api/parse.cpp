@@ -5,11 +5,11 @@
 #include "api/parse.h"
 
 #include <algorithm>
+#include <limits>
 #include <map>
 
 #include "api/detail.h"
 #include "api/parse_internal.h"
-#include "api/triangle_count.h"
 
 namespace glint {
 namespace detail {
@@ -143,10 +143,10 @@ void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scen
                "expected width × height <= " + std::to_string(ctx.limits().max_pixels) +
                    " pixels (this server's limit), got " + std::to_string(scene.width) + " × " +
                    std::to_string(scene.height) + " = " + std::to_string(pixels));
-  // What will be drawn: with detail "auto", the counts it chooses.
-  std::int64_t triangles = 0;
-  for (const Object& object : (any_automatic(scene) ? resolve_detail(scene) : scene).objects)
-    triangles += triangle_count(object.shape);
+  // What will be drawn: with detail "auto", the counts it chooses. Not
+  // counted without a limit (a worker parses what its server has checked).
+  if (ctx.limits().max_triangles == std::numeric_limits<std::int64_t>::max()) return;
+  const std::int64_t triangles = drawn_triangles(scene);
   if (triangles > ctx.limits().max_triangles)
     ctx.report("/objects", "too_many_triangles",
                "expected at most " + std::to_string(ctx.limits().max_triangles) +

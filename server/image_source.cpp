@@ -64,11 +64,6 @@ void RenderFlights::land(const std::string& key, const std::shared_ptr<std::prom
   lead->set_value(result);
 }
 
-std::size_t RenderFlights::in_flight() const {
-  std::lock_guard lock(mutex_);
-  return flights_.size();
-}
-
 SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, ImageFormat format,
                         Clock::time_point deadline) {
   SceneImage result;

@@ -47,10 +47,9 @@ class RenderFlights {
   // render is this caller's, and it must call land() with the result.
   std::shared_future<SceneImage> join(const std::string& key, std::shared_ptr<std::promise<SceneImage>>& lead);
   void land(const std::string& key, const std::shared_ptr<std::promise<SceneImage>>& lead, const SceneImage& result);
-  std::size_t in_flight() const;
 
  private:
-  mutable std::mutex mutex_;
+  std::mutex mutex_;
   std::map<std::string, std::shared_future<SceneImage>> flights_;
 };
 

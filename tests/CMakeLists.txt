@@ -31,7 +31,7 @@ glint_test_folder(server_tests server glint_server PkgConfig::HTTPLIB)
 
 # tests/renderer/shapes_reference_test.cpp: tessellate() checked against the
 # real freeglut and GLU (Debian: libglut-dev / freeglut3-dev, libglu1-mesa-dev).
-# Without them the file compiles to nothing.
+# Without them its one test is reported skipped.
 find_library(GLINT_GLUT_LIBRARY glut)
 find_library(GLINT_GLU_LIBRARY GLU)
 find_path(GLINT_GLUT_INCLUDE GL/freeglut.h)
@@ -39,5 +39,5 @@ if(TARGET renderer_tests AND GLINT_GLUT_LIBRARY AND GLINT_GLU_LIBRARY AND GLINT_
   target_link_libraries(renderer_tests PRIVATE ${GLINT_GLUT_LIBRARY} ${GLINT_GLU_LIBRARY})
   target_compile_definitions(renderer_tests PRIVATE GLINT_HAVE_GLUT_GLU=1)
 else()
-  message(STATUS "freeglut or GLU not found: shapes_reference_test compiles to nothing")
+  message(STATUS "freeglut or GLU not found: shapes_reference_test is skipped")
 endif()

@@ -2,7 +2,10 @@
 // "maxPixelError" at scene level; additive, with defaults that change nothing.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "api/detail.h"
+#include "api/triangle_count.h"
 #include "tests/api/api_test_helpers.h"
 
 namespace glint {
@@ -93,6 +96,35 @@ TEST(Detail, TriangleLimitCountsWhatAutoChooses) {
   EXPECT_NE(r.problems[0].message.find("got 10475520"), std::string::npos) << r.problems[0].message;
 }
 
+// drawn_triangles() counts what resolve_detail() would give, object by
+// object, fixed and automatic mixed (the validator's count, without the copy).
+TEST(Detail, DrawnTrianglesAreTheResolvedScenesTriangles) {
+  for (const std::string& text : test::example_scenes()) {
+    const Scene s = parse_ok(text);
+    std::int64_t resolved = 0;
+    for (const Object& o : resolve_detail(s).objects) resolved += triangle_count(o.shape);
+    EXPECT_EQ(drawn_triangles(s), resolved) << text;
+  }
+  const Scene s = parse_ok(R"({"detail": "auto", "objects": [{"shape": "sphere"},
+      {"shape": "sphere", "detail": "fixed"}, {"shape": "mesh", "positions": [0,0,0, 1,0,0, 0,1,0]}]})");
+  const std::int64_t fixed_sphere = triangle_count(default_shape(ShapeKind::sphere));
+  EXPECT_NE(drawn_triangles(s), 2 * fixed_sphere + 1);  // auto chose other counts
+  EXPECT_EQ(drawn_triangles(s),
+            triangle_count(resolve_detail(s).objects[0].shape) + fixed_sphere + 1);
+}
+
+// A worker parses with no triangle limit (its server checked): nothing counted.
+TEST(Detail, NoTriangleLimitNoCount) {
+  std::string objects;
+  for (int i = 0; i < 3; ++i)
+    objects += std::string(i ? "," : "") + R"({"shape": "sphere", "slices": 1000, "stacks": 1000})";
+  const std::string text = R"({"objects": [)" + objects + "]}";  // 5 994 000 triangles
+  EXPECT_FALSE(parse_scene_text(text).ok());
+  Limits unlimited;
+  unlimited.max_triangles = std::numeric_limits<std::int64_t>::max();
+  EXPECT_TRUE(parse_scene_text(text, unlimited).ok());
+}
+
 // A square lit per vertex under auto: subdivided where the lighting changes
 // across it (a spotlight inside it), not where it does not.
 std::string spot_square(const std::string& extra) {
@@ -114,12 +146,13 @@ int subdivisions(const std::string& text) {
 TEST(DetailShading, SpotOnASquareLitPerVertex) {
   const int smooth = subdivisions(spot_square(R"(, "shadeModel": "smooth")"));
   const int flat = subdivisions(spot_square(R"(, "shadeModel": "flat")"));
-  // Measured: 64 (smooth) and 128 (flat) for the default mean of 1 level;
+  // The choice is a pure function of the scene (doubles, fixed iteration):
+  // exact counts. For the default mean of 1 level, 64 smooth and 128 flat
+  // (constant per triangle: a worse predictor); a 4-level budget needs 16.
   // tests/renderer/detail_shading_test.cpp renders them against the reference.
-  EXPECT_GE(smooth, 32);
-  EXPECT_LE(smooth, 128);
-  EXPECT_GE(flat, smooth);  // constant per triangle: a worse predictor
-  EXPECT_LT(subdivisions(spot_square(R"(, "shadeModel": "smooth", "maxShadingError": 4)")), smooth);
+  EXPECT_EQ(smooth, 64);
+  EXPECT_EQ(flat, 128);
+  EXPECT_EQ(subdivisions(spot_square(R"(, "shadeModel": "smooth", "maxShadingError": 4)")), 16);
   EXPECT_EQ(subdivisions(spot_square(R"(, "shadeModel": "phong")")), 1);  // lit per pixel
 }
 

@@ -83,11 +83,12 @@ TEST(DetailShading, RandomScenesAreDeterministicAndMonotonic) {
       o.detail = ObjectDetail::scene;
       o.shade_model = seed % 2 ? ShadeModel::smooth : ShadeModel::flat;
     }
-    const Scene a = resolve_detail(s), b = resolve_detail(s);
-    ASSERT_EQ(a, b) << "seed " << seed;
+    const Scene a = resolve_detail(s);
     Scene strict = s;
     strict.max_shading_error = s.max_shading_error / 4;
     const Scene c = resolve_detail(strict);
+    // No state carried from one call to the next (another scene came between).
+    ASSERT_EQ(resolve_detail(s), a) << "seed " << seed;
     for (std::size_t i = 0; i < a.objects.size(); ++i) {
       if (a.objects[i].shape.kind != ShapeKind::square) continue;
       const auto n = a.objects[i].shape.subdivisions;

@@ -301,4 +301,13 @@ TEST_F(ShapeReferenceTest, GluDisk) {
 }  // namespace
 }  // namespace glint
 
+#else  // no freeglut or GLU at configure time: said, not passed off as passing
+
+#include <gtest/gtest.h>
+
+TEST(ShapesReference, NeedsFreeglutAndGlu) {
+  GTEST_SKIP() << "freeglut or GLU was not found when configuring (apt-get install freeglut3-dev "
+                  "libglu1-mesa-dev): tessellate() is not checked against them";
+}
+
 #endif  // GLINT_HAVE_GLUT_GLU

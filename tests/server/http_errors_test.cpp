@@ -114,15 +114,17 @@ TEST_F(HttpErrors, MalformedJsonIs400WithLineAndColumn) {
   EXPECT_EQ(body["instance"], "/v1/render");
 }
 
-TEST_F(HttpErrors, InvalidUtf8AndHugeNumbersAreClientErrorsNot500) {
+// Both are malformed JSON (RFC 8259 8.1 and nlohmann's number overflow), said
+// as such, and the problem body stays valid JSON around the bad bytes.
+TEST_F(HttpErrors, InvalidUtf8AndHugeNumbersAreMalformedJsonNot500) {
   auto client = server_->client();
   auto res = client.Post("/v1/render", "{\"width\": \"\xff\xfe\"}", "application/json");
-  ASSERT_TRUE(res);
-  EXPECT_TRUE(res->status == 400 || res->status == 422) << res->status << " " << res->body;
-  EXPECT_TRUE(nlohmann::json::accept(res->body)) << "the problem body must stay valid JSON";
-  res = client.Post("/v1/render", "{\"width\": 1e400}", "application/json");
-  ASSERT_TRUE(res);
-  EXPECT_TRUE(res->status == 400 || res->status == 422) << res->status << " " << res->body;
+  nlohmann::json body = expect_problem(res, 400, "malformed_json");
+  ASSERT_TRUE(body.is_object());
+  EXPECT_NE(body["detail"].get<std::string>().find("UTF-8"), std::string::npos) << body["detail"];
+  body = expect_problem(client.Post("/v1/render", "{\"width\": 1e400}", "application/json"), 400, "malformed_json");
+  ASSERT_TRUE(body.is_object());
+  EXPECT_NE(body["detail"].get<std::string>().find("1e400"), std::string::npos) << body["detail"];
 }
 
 TEST_F(HttpErrors, InvalidSceneIs422ListingEveryProblem) {
@@ -276,8 +278,17 @@ TEST_F(HttpErrors, StaticFilesStayInsideTheWebRoot) {
 TEST_F(HttpErrors, AccessLogHasOneJsonLinePerRequest) {
   auto client = server_->client();
   ASSERT_TRUE(client.Get("/healthz", {{"X-Request-Id", "log-line-probe"}}));
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  std::istringstream lines(server_->stderr_text());
+  // The line is written after the response: wait (up to 5 s) until it is there.
+  std::string log;
+  const auto logged = [&] {
+    const std::size_t at = log.find("log-line-probe");
+    return at != std::string::npos && log.find('\n', at) != std::string::npos;  // the whole line
+  };
+  for (int tries = 0; tries < 500 && !logged(); ++tries) {
+    if (tries) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    log = server_->stderr_text();
+  }
+  std::istringstream lines(log);
   int found = 0;
   for (std::string line; std::getline(lines, line);) {
     nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);

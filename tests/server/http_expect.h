@@ -1,5 +1,5 @@
-// Checks shared by the HTTP tests: a problem+json answer field by field, and
-// the Server-Timing header parsed.
+// Checks shared by the HTTP tests: a problem+json answer field by field, a
+// PNG's signature, and the Server-Timing header parsed.
 #pragma once
 
 #include <map>
@@ -32,6 +32,9 @@ inline nlohmann::json expect_problem(const httplib::Result& res, int status, con
   EXPECT_EQ(body.value("requestId", ""), res->get_header_value("X-Request-Id"));
   return body;
 }
+
+// The PNG signature (RFC 2083, 3.1) at the start of the bytes.
+inline bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
 
 // "parse;dur=0.1, queue;dur=0, ..., cache;desc=hit" -> {parse: 0.1, ...};
 // an entry that is not name;dur=number or name;desc=word fails the test.

@@ -5,6 +5,7 @@
 
 #include <atomic>
 #include <fstream>
+#include <latch>
 #include <map>
 #include <random>
 #include <thread>
@@ -29,8 +30,6 @@ std::string unique_scene(int size = 64) {
   return R"({"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) +
          R"(, "background": )" + std::to_string(gray) + R"(, "objects": [{"shape": "torus"}]})";
 }
-
-bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
 
 class HttpRender : public ::testing::Test {
  protected:
@@ -256,6 +255,48 @@ TEST_F(HttpRender, ManyConcurrentClientsGetCorrectIdenticalImages) {
   EXPECT_EQ(good, kClients * kRequestsEach);
   EXPECT_EQ(bad, 0);
   EXPECT_EQ(metrics_value(client, "glint_cache_hits_total").value_or(-1), 0);  // every one was rendered
+}
+
+// Identical concurrent misses are one render (single-flight): with the cache
+// off, so a hit cannot stand in for a join, N clients released together ask
+// for one slow scene (the CPU reference, ~0.5 s here, against the few ms the
+// requests take to arrive): one renders, N - 1 say "joined", the render
+// histogram counts one render, and every body is the same image.
+TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
+  ServerProcess uncached({"--workers", "2", "--cache-bytes", "0"});
+  ASSERT_TRUE(uncached.wait_ready()) << uncached.stderr_text();
+  auto probe = uncached.client();
+  const double renders_before = metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1);
+  const std::string scene = R"({"width": 128, "height": 128, "renderer": "reference",
+      "background": 0.0625, "objects": [{"shape": "torus"}]})";
+  constexpr int kClients = 6;
+  struct Answer {
+    int status = 0;  // 0: no response
+    std::string body, timing;
+  };
+  std::vector<Answer> results(kClients);
+  std::latch start(kClients);
+  std::vector<std::thread> clients;
+  for (int c = 0; c < kClients; ++c)
+    clients.emplace_back([&, c] {
+      auto mine = uncached.client();
+      mine.Get("/healthz");  // connected before the start, so all arrive together
+      start.arrive_and_wait();
+      if (auto res = post(mine, scene))
+        results[c] = {res->status, res->body, res->get_header_value("Server-Timing")};
+    });
+  for (auto& thread : clients) thread.join();
+  std::map<std::string, int> labels;
+  for (const Answer& answer : results) {
+    ASSERT_EQ(answer.status, 200) << answer.body;
+    EXPECT_TRUE(is_png(answer.body));
+    EXPECT_EQ(answer.body, results[0].body);
+    const std::size_t at = answer.timing.find("cache;desc=");
+    ASSERT_NE(at, std::string::npos) << answer.timing;
+    ++labels[answer.timing.substr(at + 11, answer.timing.find(',', at) - at - 11)];
+  }
+  EXPECT_EQ(labels, (std::map<std::string, int>{{"joined", kClients - 1}, {"miss", 1}}));
+  EXPECT_EQ(metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1), renders_before + 1);
 }
 
 TEST_F(HttpRender, InfoReportsGlAndTheLimitsInForce) {

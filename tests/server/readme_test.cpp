@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "http_expect.h"
 #include "server_process.h"
 
 namespace glint::test {
@@ -76,8 +77,6 @@ Ran run_shell(const std::string& command, const std::filesystem::path& folder) {
   ran.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return ran;
 }
-
-bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
 
 TEST(Readme, EveryHttpApiCurlExampleRunsAndReturnsWhatItSays) {
   const std::string readme = read_file(GLINT_SOURCE_DIR "/README.md");
