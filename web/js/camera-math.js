@@ -6,17 +6,17 @@
 export const sub = (a, b) => [a[0] - b[0], a[1] - b[1], a[2] - b[2]];
 export const add = (a, b) => [a[0] + b[0], a[1] + b[1], a[2] + b[2]];
 export const scale = (a, s) => [a[0] * s, a[1] * s, a[2] * s];
-export const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+const dot = (a, b) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
 export const cross = (a, b) => [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]];
 export const length = (a) => Math.hypot(a[0], a[1], a[2]);
 export const normalize = (a) => { const n = length(a); return n > 0 ? scale(a, 1 / n) : [0, 0, 0]; };
 
-export function multiply(m, v) {
+function multiply(m, v) {
   return m.map((row) => row[0] * v[0] + row[1] * v[1] + row[2] * v[2] + row[3] * v[3]);
 }
 
 /** gluLookAt's matrix. */
-export function lookAt(eye, center, up) {
+function lookAt(eye, center, up) {
   const f = normalize(sub(center, eye));
   const s = normalize(cross(f, up));
   const u = cross(s, f);
@@ -29,7 +29,7 @@ export function lookAt(eye, center, up) {
 }
 
 /** gluPerspective's matrix; fovy in degrees. */
-export function perspective(fovyDeg, aspect, near, far) {
+function perspective(fovyDeg, aspect, near, far) {
   const f = 1 / Math.tan((fovyDeg * Math.PI) / 360);
   return [
     [f / aspect, 0, 0, 0],
@@ -40,7 +40,7 @@ export function perspective(fovyDeg, aspect, near, far) {
 }
 
 /** glOrtho's matrix. */
-export function ortho(left, right, bottom, top, near, far) {
+function ortho(left, right, bottom, top, near, far) {
   return [
     [2 / (right - left), 0, 0, -(right + left) / (right - left)],
     [0, 2 / (top - bottom), 0, -(top + bottom) / (top - bottom)],
@@ -83,7 +83,7 @@ export class View {
 }
 
 /** Rotates v about a unit axis by `angle` radians (Rodrigues). */
-export function rotate(v, axis, angle) {
+function rotate(v, axis, angle) {
   const c = Math.cos(angle), s = Math.sin(angle);
   return add(add(scale(v, c), scale(cross(axis, v), s)), scale(axis, dot(axis, v) * (1 - c)));
 }

@@ -6,7 +6,7 @@ import { compareImages, differenceImage, decodePng, kThresholds } from './image-
 
 const kStorageKey = 'glint.savedStates.v1';
 
-export class SavedStates {
+class SavedStates {
   constructor(storage = window.localStorage) { this.storage = storage; }
   list() {
     try { return JSON.parse(this.storage.getItem(kStorageKey) ?? '[]'); } catch { return []; }

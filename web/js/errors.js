@@ -2,7 +2,7 @@
 // A pointer with no control of its own (an unknown field such as
 // /objects/0/shinyness, or a component /lights/0/position/3) goes to the
 // nearest registered ancestor: the field, else its section.
-import { parsePointer } from './scene.js';
+import { parsePointer, joinPointer } from './scene.js';
 
 export class ErrorSlots {
   constructor() { this.slots = new Map(); this.shown = []; }
@@ -15,7 +15,7 @@ export class ErrorSlots {
   find(pointer) {
     const parts = parsePointer(pointer ?? '');
     for (let n = parts.length; n >= 0; n--) {
-      const prefix = n === 0 ? '' : '/' + parts.slice(0, n).join('/');
+      const prefix = joinPointer(parts.slice(0, n));  // re-escaped: a key may hold '/' or '~'
       if (this.slots.has(prefix)) return { pointer: prefix, slot: this.slots.get(prefix) };
     }
     return null;

@@ -4,9 +4,9 @@
 import { h, button, uid } from './widgets.js';
 
 /** A POSIX shell single-quoted string. */
-export const shellQuote = (text) => `'${text.replace(/'/g, `'\\''`)}'`;
+const shellQuote = (text) => `'${text.replace(/'/g, `'\\''`)}'`;
 
-export function curlCommand(origin, body) {
+function curlCommand(origin, body) {
   return `curl -sS -X POST ${shellQuote(origin + '/v1/render')} -H 'Content-Type: application/json' --data-binary ${shellQuote(body)} -o scene.png`;
 }
 
@@ -87,7 +87,12 @@ export class JsonPanel {
     }
   }
 
-  /** A malformed_json problem: put the caret at its line and column. */
+  /**
+   * A malformed_json answer, shown where the JSON was edited. The page only
+   * sends what JSON.parse took, but an escaped lone surrogate ("\ud800") passes
+   * JSON.parse and JSON.stringify and is refused by the server's parser. (Its
+   * line and column count in the compact body sent, not in this pretty text.)
+   */
   showSyntaxError(problem) {
     this.setStatus(problem.detail ?? 'Malformed JSON', true);
   }

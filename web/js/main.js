@@ -200,11 +200,7 @@ class App {
       height: this.scene.height ?? this.schema.sceneLeaf('height').default };
   }
 
-  camera() {
-    const defaults = {};
-    for (const key of Object.keys(this.schema.properties('camera'))) defaults[key] = this.schema.cameraLeaf(key).default;
-    return fullCamera(this.scene.camera, defaults);
-  }
+  camera() { return fullCamera(this.scene.camera, this.schema.defaults('camera')); }
 
   drawOverlay() {
     const canvas = $('#overlay');

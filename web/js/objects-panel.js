@@ -2,7 +2,7 @@
 // material) and the named materials they may refer to.
 import { h, section, button, uid, numberField, vectorField, colorField, selectField, listField } from './widgets.js';
 import { ordered, autoField } from './panels.js';
-import { clone, toRgba, fromRgba, grayOf } from './scene.js';
+import { clone, toRgba, fromRgba, grayOf, joinPointer } from './scene.js';
 
 const kMaterialOrder = ['color', 'ambient', 'diffuse', 'specular', 'emission', 'shininess'];
 const kSimpleKeys = ['color', 'specular', 'shininess'];  // TW: one colour, one gray, the exponent
@@ -145,17 +145,8 @@ function stepField(ctx, kinds, steps, transformPointer, j) {
     h('div.step-head', {}, h('span.step-title', {}, `step ${j}: ${name}`), ...actions), field);
 }
 
-function materialDefaults(schema) {
-  const out = {};
-  for (const key of Object.keys(schema.properties('material'))) {
-    const leaf = schema.materialLeaf(key);
-    if ('default' in leaf) out[key] = leaf.default;
-  }
-  return out;
-}
-
 /** A material editor at `pointer`: inline (TW-simple or full GL) or a name in /materials. */
-export function materialSection(ctx, schema, scene, pointer, title, { named = true } = {}) {
+function materialSection(ctx, schema, scene, pointer, title, { named = true } = {}) {
   const value = ctx.get(pointer);
   const names = Object.keys(scene.materials ?? {});
   const children = [];
@@ -181,7 +172,7 @@ export function materialSection(ctx, schema, scene, pointer, title, { named = tr
 
 function materialFields(ctx, schema, pointer, material) {
   const simple = material.color !== undefined;
-  const defaults = materialDefaults(schema);
+  const defaults = schema.defaults('material');
   const box = h('input', { type: 'checkbox', id: uid(), checked: simple });
   box.addEventListener('change', () => { setMaterialSimple(ctx, defaults, pointer, box.checked); ctx.rebuild(); });
   const tw = h('div.field-head.check', {}, box,
@@ -237,13 +228,13 @@ export function materialsSection(ctx, schema, scene) {
   const add = button('Add material', () => {
     const name = nameInput.value.trim();
     if (!name || name in materials) return;
-    ctx.setQuiet(`/materials/${name.replace(/~/g, '~0').replace(/\//g, '~1')}`, { color: 0.8 });
+    ctx.setQuiet(joinPointer(['materials', name]), { color: 0.8 });
     ctx.rebuild();
   });
   return section(ctx, { pointer: '/materials', title: `Named materials (${Object.keys(materials).length})`, open: false,
     actions: [nameInput, add] },
     ...Object.keys(materials).map((name) => {
-      const pointer = `/materials/${name.replace(/~/g, '~0').replace(/\//g, '~1')}`;
+      const pointer = joinPointer(['materials', name]);
       const remove = button('Remove', () => { ctx.remove(pointer); ctx.rebuild(); }, { 'aria-label': `Remove material ${name}` });
       const editor = materialSection(ctx, schema, scene, pointer, `"${name}"`, { named: false });
       editor.insertBefore(h('div.section-actions', {}, remove), editor.children[1]);

@@ -66,19 +66,9 @@ export function lightModelSection(ctx, schema) {
     ...keys.map((key) => autoField(ctx, `/lightModel/${key}`, schema.lightModelLeaf(key))));
 }
 
-/** Defaults of light i, from the schema (light 0 differs from 1–7). */
-export function lightDefaults(schema, index) {
-  const out = {};
-  for (const key of Object.keys(schema.properties(index === 0 ? 'light0' : 'light'))) {
-    const leaf = schema.lightLeaf(index, key);
-    if ('default' in leaf) out[key] = leaf.default;
-  }
-  return out;
-}
-
 /** Light i with every field filled in, as the server would (colour shorthand included). */
 export function fullLight(schema, light, index) {
-  const out = { ...lightDefaults(schema, index), index };
+  const out = { ...schema.lightDefaults(index), index };
   if (light.color !== undefined) for (const key of ['ambient', 'diffuse', 'specular']) out[key] = light.color;
   return Object.assign(out, light, { index });
 }
@@ -108,7 +98,7 @@ export function lightsSection(ctx, schema, scene) {
 
 function lightSection(ctx, schema, light, index) {
   const base = `/lights/${index}`;
-  const defaults = lightDefaults(schema, index);
+  const defaults = schema.lightDefaults(index);
   const kind = lightKind(light, defaults);
   const simple = light.color !== undefined;
   const leafOf = (key) => schema.lightLeaf(index, key);
@@ -144,7 +134,7 @@ function lightSection(ctx, schema, light, index) {
 }
 
 function setLightKind(ctx, schema, index, kind) {
-  const defaults = lightDefaults(schema, index);
+  const defaults = schema.lightDefaults(index);
   const base = `/lights/${index}`;
   const position = [...(ctx.get(`${base}/position`) ?? defaults.position)];
   if (kind === 'directional') {
@@ -166,7 +156,7 @@ function setLightKind(ctx, schema, index, kind) {
 
 function setLightSimple(ctx, schema, index, simple) {
   const base = `/lights/${index}`;
-  const defaults = lightDefaults(schema, index);
+  const defaults = schema.lightDefaults(index);
   if (simple) {
     const diffuse = ctx.get(`${base}/diffuse`) ?? defaults.diffuse;
     for (const key of ['ambient', 'diffuse', 'specular']) ctx.remove(`${base}/${key}`);

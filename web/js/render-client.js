@@ -2,12 +2,13 @@
 // updates), the stale request aborted, and a sequence number on every
 // request so that an older image never replaces a newer one.
 
-const kDebounceMs = 30;       // quiet time after the last change
-const kMinMaxWaitMs = 80;     // during a continuous drag, at least one request this often…
-const kMaxWaitFactor = 1.2;   // …or every 1.2 renders, whichever is longer
+// Exported for the end-to-end tests, which derive their request counts from them.
+export const kDebounceMs = 30;     // quiet time after the last change
+export const kMinMaxWaitMs = 80;   // during a continuous drag, at least one request this often…
+const kMaxWaitFactor = 1.2;        // …or every 1.2 renders, whichever is longer
 
 /** "parse;dur=0.2, render;dur=3.1, cache;desc=miss" → [{name, dur, desc}] */
-export function parseServerTiming(header) {
+function parseServerTiming(header) {
   if (!header) return [];
   return header.split(',').map((entry) => {
     const [name, ...params] = entry.trim().split(';');

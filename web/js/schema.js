@@ -61,6 +61,18 @@ export class SceneSchema {
   }
   requiredShapeKeys(shape) { return (this.branches.get(shape)?.required ?? []).filter((k) => k !== 'shape'); }
 
+  /** {key: default} of a $defs entry ('camera', 'material', …); a key with no default is left out. */
+  defaults(defName) {
+    const out = {};
+    for (const [key, raw] of Object.entries(this.properties(defName))) {
+      const leaf = this.leaf(key, raw);
+      if ('default' in leaf) out[key] = leaf.default;
+    }
+    return out;
+  }
+  /** Defaults of light i: GL_LIGHT0's differ from GL_LIGHT1–7's. */
+  lightDefaults(index) { return this.defaults(index === 0 ? 'light0' : 'light'); }
+
   /** The transform steps: [{name, glName, description, length, uniform}] */
   transformSteps() {
     return (this.resolve(this.defs.transformStep)?.oneOf ?? []).map((step) => {

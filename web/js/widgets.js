@@ -31,7 +31,7 @@ export function h(tag, attrs = {}, ...children) {
 const kSoftSpan = 10;        // positions, directions, ortho extents, attenuation factors
 const kColorTravel = [0, 1]; // colour components (GL clamps the final colour to [0, 1])
 
-export function travel(leaf, value, hint) {
+function travel(leaf, value, hint) {
   let lo = leaf.min, hi = leaf.max;
   const step = leaf.kind === 'integer' || leaf.itemKind === 'integer' ? 1 : undefined;
   if (hint === 'color') { lo ??= kColorTravel[0]; hi ??= kColorTravel[1]; }
@@ -74,7 +74,7 @@ function fieldRow(ctx, pointer, id, children, focusTarget) {
 }
 
 /** A slider with its numeric field. get() reads the value, write(v) stores it. */
-export function sliderPair({ id, leaf, label, value, write, hint, rangeHidden }) {
+function sliderPair({ id, leaf, label, value, write, hint, rangeHidden }) {
   const t = travel(leaf, value, hint);
   const number = h('input.num', { type: 'number', id, step: String(t.step), value: String(value),
     'aria-describedby': rangeHidden ? undefined : `${id}-range ${id}-error` });

@@ -1,7 +1,6 @@
 // The controls: built from the server's schema, and moving them changes the
 // image the way the lighting equation says it should.
-import { test, expect } from '@playwright/test';
-import { openPage, settled, applySceneJson, field, numberInput, slider, dragSlider, imageStats, shinySphere, spotOnSquare } from './helpers.mjs';
+import { test, expect, openPage, settled, applySceneJson, field, numberInput, slider, dragSlider, imageStats, shinySphere, spotOnSquare } from './helpers.mjs';
 
 test('the page loads, renders and shows timings and the triangle count', async ({ page }) => {
   await openPage(page);
@@ -139,15 +138,94 @@ test('a late answer to an older request never replaces a newer image; stale requ
   expect(outcome.shown).toEqual(['third']);
 });
 
+test('an older answer that ignores the abort and arrives after the newer one is discarded', async ({ page }) => {
+  await openPage(page);
+  const [older, newer] = [shinySphere(2), shinySphere(100)];
+  const outcome = await page.evaluate(async ({ older, newer }) => {
+    const app = window.glint;
+    const realFetch = window.fetch.bind(window);
+    let releaseOlder;
+    const olderHeld = new Promise((resolve) => { releaseOlder = resolve; });
+    let calls = 0;
+    // The real server, reached by a fetch that drops the abort signal (as a request already
+    // answered, or a proxy, would): the first answer is held back until the second is shown.
+    app.client.fetch = async (url, { signal, ...init }) => {
+      const call = ++calls;
+      const response = await realFetch(url, init);
+      if (call === 1) await olderHeld;
+      return response;
+    };
+    app.loadScene(older);
+    const olderSent = app.client.flush();
+    app.loadScene(newer);
+    const newerSent = app.client.flush();
+    await newerSent;
+    const shownFirst = { seq: app.current.seq, body: app.current.body };
+    releaseOlder();
+    await olderSent;
+    return { calls, shownFirst, seq: app.client.seq, shownSeq: app.current.seq, shownBody: app.current.body,
+      imageSeq: document.querySelector('#image').dataset.seq };
+  }, { older, newer });
+  expect(outcome.calls).toBe(2);
+  expect(outcome.shownFirst).toEqual({ seq: outcome.seq, body: JSON.stringify(newer) });
+  // After the older answer came in, the newer scene's image is still the one on screen.
+  expect(outcome.shownBody).toBe(JSON.stringify(newer));
+  expect(outcome.shownSeq).toBe(outcome.seq);
+  expect(outcome.imageSeq).toBe(String(outcome.seq));
+  await settled(page);
+  expect((await imageStats(page)).seq).toBe(outcome.seq);
+});
+
+// RenderClient.schedule() (web/js/render-client.js) clears the previous timer on
+// every change and sets a new one: kDebounceMs of quiet, or 0 ms once maxWait
+// (≥ kMinMaxWaitMs) has passed since the first unsent change. flush() sends.
+const debounce = (page) => page.evaluate(() => import('/js/render-client.js')
+  .then(({ kDebounceMs, kMinMaxWaitMs }) => ({ kDebounceMs, kMinMaxWaitMs })));
+
+test('a burst of input events with no pause between them sends exactly one request', async ({ page }) => {
+  await openPage(page);
+  await applySceneJson(page, shinySphere(1));
+  const before = await page.evaluate(() => window.glint.client.seq);
+  // 40 events in one task: no timer runs between them, so each event's schedule()
+  // cancels the timer the previous one set (even one of 0 ms, should the burst outlast
+  // maxWait); the last timer alone fires: one flush, one request.
+  await slider(page, '/objects/0/material/shininess').evaluate((input) => {
+    for (let v = 2; v <= 41; v++) {
+      input.value = String(v);
+      input.dispatchEvent(new Event('input', { bubbles: true }));
+    }
+  });
+  await settled(page);
+  const state = await page.evaluate(() => ({ requests: window.glint.client.seq, shown: window.glint.current.body,
+    scene: JSON.stringify(window.glint.scene) }));
+  expect(state.requests - before).toBe(1);
+  expect(state.shown).toBe(state.scene);
+  expect(JSON.parse(state.shown).objects[0].material.shininess).toBe(41);
+});
+
 test('a fast drag sends few requests and the image shown is the last scene\'s', async ({ page }) => {
   await openPage(page);
   await applySceneJson(page, shinySphere(1));
-  await dragSlider(slider(page, '/objects/0/material/shininess'), 128, 40);
+  const { kDebounceMs, kMinMaxWaitMs } = await debounce(page);
+  const before = await page.evaluate(() => window.glint.client.seq);
+  const events = await dragSlider(slider(page, '/objects/0/material/shininess'), 128, 40);
   await settled(page);
   const state = await page.evaluate(() => ({ shown: window.glint.current.body, scene: JSON.stringify(window.glint.scene),
     requests: window.glint.client.seq }));
   expect(state.shown).toBe(state.scene);
-  expect(state.requests).toBeLessThan(40);  // debounced: fewer requests than input events
+  // The most requests schedule() can send for these events: while they come less than
+  // kDebounceMs apart the quiet timer never fires, and a maxWait request needs at least
+  // kMinMaxWaitMs since the first change after the previous request, so at most
+  // span / kMinMaxWaitMs of those; plus one per pause of kDebounceMs or more (a slow timer
+  // on a busy machine; 1 ms of slack for timer rounding) and the one after the last event.
+  // 40 events exactly 16 ms apart would allow 8 + 1 = 9; the page's own work per event
+  // stretches the gaps (here 830–1080 ms in all, 4–12 pauses: bounds 15–26, 7–9 sent).
+  const span = events.at(-1).done - events[0].at;
+  const pauses = events.slice(1).filter((e, i) => e.at - events[i].at >= kDebounceMs - 1).length;
+  const bound = Math.floor(span / kMinMaxWaitMs) + pauses + 1;
+  const requests = state.requests - before;
+  expect(requests).toBeGreaterThanOrEqual(1);
+  expect(requests, `${events.length} events over ${span.toFixed(0)} ms, ${pauses} pauses`).toBeLessThanOrEqual(bound);
 });
 
 test('dragging the image orbits the camera; the wheel zooms', async ({ page }) => {

@@ -1,12 +1,11 @@
 // Presets, saved states and compare, the JSON panel, errors beside their
 // controls, the copied curl command, the lights overlay, keyboard and layout.
-import { test, expect } from '@playwright/test';
 import { execFile } from 'node:child_process';
 import { promisify } from 'node:util';
 import fs from 'node:fs/promises';
 import os from 'node:os';
 import path from 'node:path';
-import { openPage, settled, applySceneJson, openJsonPanel, field, numberInput, imageStats, imageBase64, shinySphere, spotOnSquare } from './helpers.mjs';
+import { test, expect, httpStatusError, openPage, settled, applySceneJson, openJsonPanel, field, numberInput, imageStats, imageBase64, shinySphere, spotOnSquare } from './helpers.mjs';
 
 const run = promisify(execFile);
 
@@ -68,7 +67,8 @@ test('save a state, compare it beside the current image: metrics and a differenc
   expect(await page.evaluate(() => window.glint.scene.objects[0].material.shininess)).toBe(10);
 });
 
-test('an out-of-range value typed in the JSON panel is reported beside its control', async ({ page }) => {
+test('an out-of-range value typed in the JSON panel is reported beside its control', async ({ page, expectPageErrors }) => {
+  expectPageErrors(httpStatusError(422));
   await openPage(page);
   const scene = spotOnSquare(0);
   scene.lights[0].spotCutoff = 120;
@@ -95,6 +95,49 @@ test('malformed JSON is refused in the panel with its position', async ({ page }
   await page.locator('textarea.scene-json').fill('{"width": 64,');
   await page.locator('textarea.scene-json').press('Control+Enter');
   await expect(page.locator('.json-status')).toContainText(/Not JSON: .*position \d+/);
+});
+
+test('an error under a material whose name holds "/" and "~" is shown beside that material\'s control', async ({ page, expectPageErrors }) => {
+  expectPageErrors(httpStatusError(422));
+  await openPage(page);
+  // RFC 6901: the key "a/b~c" is the pointer token "a~1b~0c", as the server writes it.
+  const sphere = shinySphere(20);
+  await applySceneJson(page, { ...sphere, materials: { 'a/b~c': { color: [0.2, 0.6, 0.2], shininess: 500 } },
+    objects: [{ ...sphere.objects[0], material: 'a/b~c' }] });
+  const shininess = field(page, '/materials/a~1b~0c/shininess');
+  await expect(shininess.locator('.field-error')).toBeVisible();
+  await expect(shininess.locator('.field-error')).toHaveText('/materials/a~1b~0c/shininess: expected number in [0, 128], got 500');
+  await expect(shininess.locator('input[type=number]')).toHaveAttribute('aria-invalid', 'true');
+  // Not on the Named materials section, where an unescaped "/materials/a/b~c/…" would land.
+  await expect(page.locator('details[data-pointer="/materials"] > .field-error')).toBeHidden();
+  await expect(page.locator('#problems')).toContainText('/materials/a~1b~0c/shininess');
+  // The control edits that material; fixing the value there clears the error.
+  await numberInput(page, '/materials/a~1b~0c/shininess').fill('40');
+  await settled(page);
+  await expect(shininess.locator('.field-error')).toBeHidden();
+  expect(await page.evaluate(() => window.glint.scene.materials['a/b~c'].shininess)).toBe(40);
+  // A material added under such a name gets the escaped pointer too.
+  const named = page.locator('details[data-pointer="/materials"]');
+  if (!(await named.evaluate((d) => d.open))) await named.locator('summary').first().click();
+  await page.getByLabel('name of the new material').fill('x/y~z');
+  await page.getByRole('button', { name: 'Add material' }).click();
+  await settled(page);
+  expect(await page.evaluate(() => window.glint.scene.materials['x/y~z'])).toEqual({ color: 0.8 });
+  await expect(field(page, '/materials/x~1y~0z/color')).toHaveCount(1);
+});
+
+test('a body the server cannot parse (a lone surrogate) is reported in the JSON panel', async ({ page, expectPageErrors }) => {
+  expectPageErrors(httpStatusError(400));
+  await openPage(page);
+  await openJsonPanel(page);
+  // JSON.parse takes the escaped lone surrogate and JSON.stringify sends it as written;
+  // the server's parser refuses it: malformed_json.
+  await page.locator('textarea.scene-json').fill('{"objects": [{"shape": "sphere"}], "format": "\\ud800"}');
+  await page.locator('textarea.scene-json').press('Control+Enter');
+  await settled(page);
+  await expect(page.locator('.json-status')).toContainText(/malformed JSON at byte \d+/);
+  await expect(page.locator('.json-status')).toHaveClass(/\berror\b/);
+  await expect(page.locator('#problems')).toContainText('Malformed JSON');
 });
 
 test('the copied curl command renders the same image bytes', async ({ page, baseURL }) => {

@@ -1,15 +1,42 @@
 // Shared steps: open the page, wait for the preview to settle, read the
 // pixels of the image the page shows, drive controls by JSON Pointer.
-import { expect } from '@playwright/test';
+// Specs import `test` and `expect` from here, not from @playwright/test: this
+// `test` fails any test whose page logs an error the test did not declare.
+import { test as base, expect } from '@playwright/test';
+
+export { expect };
+
+/**
+ * `test` whose page is watched: an uncaught exception (pageerror) or a
+ * console.error (Chromium also logs every HTTP error answer to a fetch as one,
+ * "Failed to load resource: … status of 422") fails the test after it ran,
+ * unless the test declared it first with expectPageErrors(/pattern/, …).
+ */
+export const test = base.extend({
+  pageErrors: async ({}, use) => { await use({ seen: [], expected: [] }); },
+  expectPageErrors: async ({ pageErrors }, use) => {
+    await use((...patterns) => { pageErrors.expected.push(...patterns); });
+  },
+  page: async ({ page, pageErrors }, use) => {
+    page.on('pageerror', (error) => pageErrors.seen.push(`uncaught ${error.name}: ${error.message}`));
+    page.on('console', (message) => {
+      if (message.type() === 'error') pageErrors.seen.push(`console.error: ${message.text()}`);
+    });
+    await use(page);
+    expect(undeclared(pageErrors), 'errors the page logged that the test did not declare with expectPageErrors').toEqual([]);
+  },
+});
+
+/** What the page logged that no declared pattern matches. */
+export const undeclared = ({ seen, expected }) => seen.filter((text) => !expected.some((pattern) => pattern.test(text)));
+
+/** Chromium's console.error for a fetch answered with HTTP `status`. */
+export const httpStatusError = (status) => new RegExp(`^console\\.error: Failed to load resource: the server responded with a status of ${status}\\b`);
 
 /** Opens the page and waits for its first image. */
 export async function openPage(page) {
-  const problems = [];
-  page.on('pageerror', (error) => problems.push(error.message));
   await page.goto('/');
   await settled(page);
-  expect(problems, 'no uncaught errors on the page').toEqual([]);
-  return problems;
 }
 
 /** Waits until no render is pending or in flight and the shown result is the latest. */
@@ -39,15 +66,23 @@ export const field = (page, pointer) => page.locator(`.field[data-pointer="${poi
 export const numberInput = (page, pointer, index = 0) => field(page, pointer).locator('input[type=number]').nth(index);
 export const slider = (page, pointer, index = 0) => field(page, pointer).locator('input[type=range]').nth(index);
 
-/** Moves a slider as a drag would: sets its value and fires input events on the way. */
+/**
+ * Moves a slider as a drag would: sets its value and fires input events on the
+ * way, ~16 ms apart. Returns when each event was fired: [{at, done}], the
+ * page's performance.now() before and after its dispatch.
+ */
 export async function dragSlider(locator, to, steps = 8) {
-  await locator.evaluate(async (input, { to, steps }) => {
+  return locator.evaluate(async (input, { to, steps }) => {
     const from = Number(input.value);
+    const events = [];
     for (let i = 1; i <= steps; i++) {
       input.value = String(from + ((to - from) * i) / steps);
+      const at = performance.now();
       input.dispatchEvent(new Event('input', { bubbles: true }));
+      events.push({ at, done: performance.now() });
       await new Promise((r) => setTimeout(r, 16));
     }
+    return events;
   }, { to, steps });
 }
 

@@ -1,10 +1,9 @@
 // The README's pictures of the page. Every run takes them (into
 // test-results/); with GLINT_SCREENSHOTS=1 they replace docs/screenshots/*.png.
 // Look at each one before committing it.
-import { test, expect } from '@playwright/test';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { openPage, settled, applySceneJson, field, numberInput, shinySphere } from './helpers.mjs';
+import { test, expect, httpStatusError, openPage, settled, applySceneJson, field, numberInput, shinySphere } from './helpers.mjs';
 
 const docs = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../../docs/screenshots');
 const target = (testInfo, name) => (process.env.GLINT_SCREENSHOTS === '1' ? path.join(docs, name) : testInfo.outputPath(name));
@@ -42,7 +41,8 @@ test('screenshot: a saved state compared with the current image', async ({ page 
   await page.locator('.viewer').screenshot({ path: target(testInfo, 'compare.png') });
 });
 
-test('screenshot: a validation error beside its control', async ({ page }, testInfo) => {
+test('screenshot: a validation error beside its control', async ({ page, expectPageErrors }, testInfo) => {
+  expectPageErrors(httpStatusError(422));
   await openPage(page);
   await applySceneJson(page, { lights: [{ position: [0, 1, 2, 1], spotDirection: [0, -0.5, -1], spotCutoff: 120 }],
     objects: [{ shape: 'teapot', material: { color: [0.8, 0.5, 0.2], specular: 1, shininess: 50 } }] });
