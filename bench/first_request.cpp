@@ -10,15 +10,14 @@
 
 #include "api/parse.h"
 #include "api/presets.h"
+#include "renderer/clock.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
+using glint::Clock;
+using glint::ms_since;
 
 double render_and_encode(glint::Renderer& renderer, const glint::Scene& scene) {
   const auto start = Clock::now();

@@ -153,13 +153,11 @@ def throughput(port, size, clients, seconds):
 
 def in_process(bench):
     """Median render+readback+encode of the same scenes, from glint_bench."""
-    # The same allocator settings as a worker (server/worker_main.cpp's
-    # mallopt), so the baseline does not pay page faults the worker avoids.
-    env = dict(os.environ, MALLOC_MMAP_THRESHOLD_=str(128 << 20), MALLOC_TRIM_THRESHOLD_=str(512 << 20))
+    # glint_bench keeps freed memory as a worker does (renderer/allocator.h),
+    # so the baseline pays no page faults the worker avoids.
     output = subprocess.run(
         [bench, "--benchmark_filter=^pipeline/sphere-64x32-1light/", "--benchmark_format=json",
-         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True,
-        env=env).stdout
+         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True).stdout
     results = {}
     for b in json.loads(output)["benchmarks"]:
         results[int(b["name"].split("/")[2])] = b["total_ms"]

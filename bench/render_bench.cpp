@@ -20,6 +20,8 @@
 #include <vector>
 
 #include "bench/bench_scenes.h"
+#include "renderer/clock.h"
+#include "renderer/allocator.h"
 #include "renderer/egl_context.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
@@ -28,7 +30,6 @@
 namespace glint::bench {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -129,7 +130,7 @@ void register_pipeline(Renderers& r, const NamedScene& s, int size) {
           const auto start = Clock::now();
           bytes = encode_image(image).size();
           const double encode_ms =
-              std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+              ms_since(start);
           render.push_back(stats.timings.render_ms);
           readback.push_back(stats.timings.readback_ms);
           encode.push_back(encode_ms);
@@ -172,6 +173,7 @@ void register_all(Renderers& r) {
 }  // namespace glint::bench
 
 int main(int argc, char** argv) {
+  glint::keep_freed_memory();  // as a render worker does: frames pay no page faults for freed buffers
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   glint::bench::Renderers renderers;

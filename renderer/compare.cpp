@@ -87,6 +87,17 @@ ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b) {
   return result;
 }
 
+DecodedImage decoded_channels(const Image& image, int channels) {
+  if (channels < 1 || channels > 4) throw Error("compare: channels must be 1 to 4");
+  if (image.rgba8.size() != static_cast<std::size_t>(image.width) * image.height * 4)
+    throw Error("compare: not an 8-bit RGBA image");
+  DecodedImage out{image.width, image.height, channels, {}};
+  out.pixels.reserve(image.rgba8.size() / 4 * channels);
+  for (std::size_t p = 0; p < image.rgba8.size(); p += 4)
+    for (int c = 0; c < channels; ++c) out.pixels.push_back(static_cast<float>(image.rgba8[p + c] / kLevels));
+  return out;
+}
+
 Image error_heatmap(const DecodedImage& a, const DecodedImage& b, double full_scale_levels) {
   check_same_shape(a, b);
   namespace Algo = OIIO::ImageBufAlgo;

@@ -30,6 +30,11 @@ struct ImageComparison {
 // Throws glint::Error when the sizes or channel counts differ.
 ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b);
 
+// An 8-bit image's first `channels` channels (3: RGB, alpha left out) as a
+// DecodedImage in [0,1], as decode_image() gives a PNG: for comparing images
+// rendered in-process with compare_images().
+DecodedImage decoded_channels(const Image& image, int channels);
+
 // The largest channel error of each pixel through OIIO's "inferno" colour
 // map: 0 is black-purple, full_scale_levels and more the map's yellow,
 // linear between. Opaque 8-bit RGBA. Throws glint::Error as compare_images.

@@ -6,6 +6,7 @@
 
 #include "api/lighting.h"
 #include "api/parse.h"
+#include "renderer/clock.h"
 #include "api/presets.h"
 #include "renderer/egl_context.h"
 #include "renderer/error.h"
@@ -29,10 +30,6 @@ void check_gl(const char* where) {
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::string gl_string(GLenum name) {
   const auto* text = reinterpret_cast<const char*>(glGetString(name));

@@ -7,6 +7,7 @@
 
 #include "api/canonical.h"
 #include "api/parse.h"
+#include "renderer/clock.h"
 #include "renderer/compare.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
@@ -20,9 +21,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::string base64(const std::vector<std::uint8_t>& bytes) {
   static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";

@@ -12,6 +12,7 @@
 #include <cstring>
 #include <random>
 
+#include "renderer/clock.h"
 #include "server/access_log.h"
 #include "server/request_context.h"
 #include "server/routes.h"
@@ -52,7 +53,7 @@ bool has_body(const httplib::Request& req) {
 
 std::string server_timing(const RequestContext& context) {
   char text[256];
-  double total = std::chrono::duration<double, std::milli>(Clock::now() - context.start).count();
+  double total = ms_since(context.start);
   std::snprintf(text, sizeof text,
                 "parse;dur=%.3f, queue;dur=%.3f, render;dur=%.3f, readback;dur=%.3f, encode;dur=%.3f, "
                 "total;dur=%.3f",

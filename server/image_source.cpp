@@ -2,6 +2,7 @@
 
 #include <cctype>
 
+#include "renderer/clock.h"
 #include "renderer/image_io.h"
 #include "server/request_context.h"
 #include "server/service.h"
@@ -85,7 +86,7 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
     result = flight.get();
     result.source = ImageSourceKind::joined;
     // This request spent its time waiting, not rendering: count it as queue.
-    result.outcome.queue_ms = std::chrono::duration<double, std::milli>(Clock::now() - waiting).count();
+    result.outcome.queue_ms = ms_since(waiting);
     result.outcome.render_ms = result.outcome.readback_ms = result.outcome.encode_ms = 0;
     return result;
   }

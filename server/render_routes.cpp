@@ -4,6 +4,7 @@
 
 #include "api/canonical.h"
 #include "api/parse.h"
+#include "renderer/clock.h"
 #include "server/etag.h"
 #include "server/image_source.h"
 #include "server/request_context.h"
@@ -12,9 +13,6 @@
 namespace glint {
 namespace {
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 void send_image(httplib::Response& res, const std::string& etag, const CachedImage& image) {
   res.status = 200;

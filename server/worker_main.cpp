@@ -14,6 +14,7 @@
 
 #include "api/parse.h"
 #include "renderer/allocator.h"
+#include "renderer/clock.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
@@ -22,11 +23,7 @@
 namespace glint {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 std::int64_t unix_ms_now() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(

@@ -17,11 +17,11 @@
 #include <thread>
 #include <vector>
 
+#include "renderer/clock.h"
 #include "server/protocol.h"
 
 namespace glint {
 
-using Clock = std::chrono::steady_clock;
 
 struct RenderOutcome {
   enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down };

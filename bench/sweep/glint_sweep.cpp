@@ -46,6 +46,8 @@
 #include "api/parse.h"
 #include "api/presets.h"
 #include "renderer/allocator.h"
+#include "renderer/clock.h"
+#include "renderer/compare.h"
 #include "renderer/image_io.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
@@ -53,12 +55,10 @@
 
 namespace {
 
+using glint::Clock;
+using glint::ms_since;
 using json = nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double ms_since(Clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
-}
 
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
@@ -222,27 +222,11 @@ struct Error {
   double max = 0, mean = 0, frac_over_2 = 0;  // 8-bit levels over RGB
 };
 
+// Through the compare endpoint's metrics (renderer/compare.h), over RGB.
 Error image_error(const glint::Image& image, const glint::Image& reference) {
-  if (image.width != reference.width || image.height != reference.height ||
-      image.rgba8.size() != reference.rgba8.size())
-    throw std::runtime_error("image and reference differ in size");
-  Error error;
-  double sum = 0;
-  std::size_t over = 0;
-  const std::size_t pixels = static_cast<std::size_t>(image.width) * image.height;
-  for (std::size_t p = 0; p < pixels; ++p) {
-    int worst = 0;
-    for (int c = 0; c < 3; ++c) {
-      const int d = std::abs(int{image.rgba8[4 * p + c]} - int{reference.rgba8[4 * p + c]});
-      worst = std::max(worst, d);
-      sum += d;
-    }
-    error.max = std::max<double>(error.max, worst);
-    over += worst > 2;
-  }
-  error.mean = sum / (3.0 * static_cast<double>(pixels));
-  error.frac_over_2 = static_cast<double>(over) / static_cast<double>(pixels);
-  return error;
+  const glint::ImageComparison c =
+      glint::compare_images(glint::decoded_channels(image, 3), glint::decoded_channels(reference, 3));
+  return {c.max_error, c.mean_error, c.fraction_over_2};
 }
 
 // ---- end to end over HTTP -------------------------------------------------

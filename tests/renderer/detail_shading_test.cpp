@@ -8,6 +8,7 @@
 
 #include "api/detail.h"
 #include "api/parse.h"
+#include "renderer/compare.h"
 #include "renderer/reference_renderer.h"
 #include "api/limits.h"
 #include "tests/renderer/conformance_scenes.h"
@@ -31,10 +32,7 @@ Scene spot_square(const char* shade, const char* detail) {
 
 // Mean |GL - reference| over RGB, in 8-bit levels (the square fills the view).
 double mean_error(const Image& a, const Image& b) {
-  double sum = 0;
-  for (std::size_t p = 0; p < a.rgba8.size(); p += 4)
-    for (int c = 0; c < 3; ++c) sum += std::abs(int{a.rgba8[p + c]} - int{b.rgba8[p + c]});
-  return sum / (3.0 * static_cast<double>(a.rgba8.size() / 4));
+  return compare_images(decoded_channels(a, 3), decoded_channels(b, 3)).mean_error;
 }
 
 // The default target is a mean of 1 level over the square. The image's mean
