@@ -214,8 +214,7 @@ template <class J>
 ParseResult parse_document(const J& document, const Limits& limits) {
   ParseResult result;
   Context ctx(limits, result.problems);
-  Scene scene;
-  scene.png_compression = limits.default_png_compression;
+  Scene scene = default_scene(limits);
   if (!expect_object(ctx, "", document)) return result;
   read_top_level(ctx, result.problems, document, scene);
   reset_auto_parameters(scene);
@@ -227,6 +226,12 @@ ParseResult parse_document(const J& document, const Limits& limits) {
 
 }  // namespace
 }  // namespace detail
+
+Scene default_scene(const Limits& limits) {
+  Scene scene;
+  scene.png_compression = limits.default_png_compression;
+  return scene;
+}
 
 ParseResult parse_scene(const nlohmann::json& document, const Limits& limits) {
   return detail::parse_document(document, limits);

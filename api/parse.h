@@ -40,6 +40,10 @@ ParseResult parse_scene(const nlohmann::ordered_json& document, const Limits& li
 // message gives the byte offset, line and column. Never throws for any input.
 ParseResult parse_scene_text(std::string_view text, const Limits& limits = {});
 
+// The scene an empty document gives under `limits`: Scene{} but for
+// pngCompression, which is the server's default level.
+Scene default_scene(const Limits& limits);
+
 // "/lights/2/spotCutoff: out_of_range: expected 0..90 or 180, got 120"
 std::string to_string(const Problem& problem);
 

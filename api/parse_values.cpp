@@ -11,7 +11,6 @@ namespace glint::detail {
 namespace {
 
 constexpr std::size_t kMaxEchoChars = 60;   // of a value quoted back in a message
-constexpr double kMaxIndex = 4294967295.0;  // indices are uint32
 
 template <class J>
 std::string dump_safely(const J& value) {  // raw invalid UTF-8 would throw type_error 316

@@ -24,9 +24,7 @@ std::string text_member(const nlohmann::json& document, const char* key) {
   return found != document.end() && found->is_string() ? found->get<std::string>() : "";
 }
 
-}  // namespace
-
-std::vector<PresetInfo> list_presets() {
+std::vector<PresetInfo> read_presets() {
   std::vector<PresetInfo> presets;
   for (std::string_view file : embedded_preset_names()) {
     if (!file.ends_with(kExtension)) continue;
@@ -38,6 +36,13 @@ std::vector<PresetInfo> list_presets() {
   }
   std::sort(presets.begin(), presets.end(),
             [](const PresetInfo& a, const PresetInfo& b) { return a.name < b.name; });
+  return presets;
+}
+
+}  // namespace
+
+const std::vector<PresetInfo>& list_presets() {
+  static const std::vector<PresetInfo> presets = read_presets();  // embedded: read once
   return presets;
 }
 

@@ -19,7 +19,7 @@ struct PresetInfo {
 
 // Every preset, sorted by name. A preset file is a scene with two extra
 // top-level keys, "title" and "description", that preset_scene() strips.
-std::vector<PresetInfo> list_presets();
+const std::vector<PresetInfo>& list_presets();
 
 // The preset's scene JSON (without title/description), or nullopt.
 std::optional<nlohmann::json> preset_scene(std::string_view name);

@@ -56,7 +56,7 @@ json value_schema(const FieldSpec& spec, const Limits& limits) {
       return {{"type", "array"}, {"items", {{"type", "number"}}}};
     case ValueType::index_array:
       return {{"type", "array"},
-              {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", 4294967295.0}}}};
+              {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", detail::kMaxIndex}}}};
     case ValueType::int_pair:
       schema = numbers(2, "integer");
       add_bounds(schema["items"], spec, limits);
@@ -236,7 +236,7 @@ class TableWriter {
 }  // namespace
 
 json scene_json_schema(const Limits& limits) {
-  json schema = object_schema<Scene>(scene_fields(), Scene{}, limits, scene_custom);
+  json schema = object_schema<Scene>(scene_fields(), default_scene(limits), limits, scene_custom);
   schema["$schema"] = "https://json-schema.org/draft/2020-12/schema";
   schema["$id"] = "urn:glint:scene:v1";
   schema["title"] = "glint scene, version 1";
@@ -250,7 +250,7 @@ json scene_json_schema(const Limits& limits) {
 json parameter_table(const Limits& limits) {
   TableWriter table(limits);
   const Light light0 = default_light(0), light1 = default_light(1);
-  table.add<Scene>("/", scene_fields(), Scene{});
+  table.add<Scene>("/", scene_fields(), default_scene(limits));
   table.add<Camera>("/camera/", camera_fields(), Camera{});
   table.add<LightModel>("/lightModel/", light_model_fields(), LightModel{});
   table.add<Light>("/lights/*/", light_fields(), light0, &light1);

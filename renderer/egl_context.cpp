@@ -139,6 +139,7 @@ EglContext::~EglContext() {
 }
 
 void EglContext::make_current() {
+  if (eglGetCurrentContext() == context_) return;  // the usual case: one context per worker
   if (!eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_))
     throw Error(egl_error_text("eglMakeCurrent"));
 }

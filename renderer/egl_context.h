@@ -22,7 +22,7 @@ class EglContext {
   EglContext(const EglContext&) = delete;
   EglContext& operator=(const EglContext&) = delete;
 
-  void make_current();
+  void make_current();  // on the calling thread; nothing to do when it already is
   const std::string& platform_name() const { return platform_name_; }
   std::string egl_vendor() const;
   std::string egl_version() const;

@@ -258,6 +258,7 @@ std::vector<Scene> warm_up_scenes() {
     scene.height = defaults.height;
     scene.samples = 1;
     scene.format = ImageFormat::png;
+    scene.renderer = RendererKind::gl;  // what is warmed is GL's programs and meshes
     for (ShadeModel shade : {ShadeModel::flat, ShadeModel::smooth, ShadeModel::phong}) {
       for (Object& object : scene.objects) object.shade_model = shade;
       scenes.push_back(scene);
@@ -289,7 +290,7 @@ Image Renderer::render(const Scene& scene, RenderStats* stats) {
   out = {};
   if (scene.renderer == RendererKind::reference) {
     // The exact CPU ray caster: no GL, the same Image.
-    const auto start = std::chrono::steady_clock::now();
+    const auto start = Clock::now();
     Image image = render_reference(scene);
     out.timings.render_ms = ms_since(start);
     return image;
@@ -304,8 +305,7 @@ WarmUpStats Renderer::warm_up() {
   const std::uint64_t compiled_before = impl_->programs.compilations();
   WarmUpStats stats;
   for (const Scene& scene : warm_up_scenes()) {
-    RenderStats ignored;
-    impl_->render(scene, ignored);
+    render(scene);  // as a request would be drawn: detail "auto" resolved
     ++stats.scenes;
   }
   stats.programs = static_cast<int>(impl_->programs.compilations() - compiled_before);

@@ -74,11 +74,9 @@ CompareRequest validate(const Json& body, const Limits& limits) {
   } else if (body["b"].is_string()) {
     if (body["b"] != "reference") {
       problem("/b", "invalid_value", "expected a scene or \"reference\", got \"" + body["b"].get<std::string>() + "\"");
-    } else if (body.contains("a") && body["a"].is_object()) {
-      Json reference = body["a"];
-      reference["renderer"] = "reference";
-      std::vector<Problem> ignored;  // a's own problems are reported once, under /a
-      parse_side(reference, "b", limits, request.b, ignored);
+    } else if (request.a) {  // a as it was validated, drawn by the reference renderer
+      request.b = *request.a;
+      request.b->renderer = RendererKind::reference;
     }
   } else {
     parse_side(body["b"], "b", limits, request.b, request.problems);
@@ -143,12 +141,7 @@ class CompareRoute {
     if (!text) return;
     RequestContext& context = current_request();
     Clock::time_point parse_start = Clock::now();
-    Json body;
-    try {
-      body = Json::parse(*text, nullptr, false);
-    } catch (const std::exception&) {
-      body = Json::value_t::discarded;
-    }
+    const Json body = Json::parse(*text, nullptr, false);  // no exceptions: discarded when malformed
     if (body.is_discarded()) {
       // The scene parser words malformed JSON (offset, line, column) for any text.
       ParseResult malformed = parse_scene_text(*text);

@@ -22,7 +22,7 @@ void send_json(httplib::Response& res, const Json& body, const char* mime = "app
 Json service_info(const Service& service) {
   Limits limits = service.limits();
   std::optional<protocol::Hello> hello = service.pool->hello();
-  Json info = Json::parse(info_json(hello ? hello->gl : GlInfo{}, limits).dump());
+  Json info(info_json(hello ? hello->gl : GlInfo{}, limits));  // nlohmann::json to ordered
   if (!hello) info["egl"] = info["gl"] = nullptr;  // no worker has come up yet
   info["limits"]["maxBodyBytes"] = service.options.max_body;
   info["version"] = kVersion;

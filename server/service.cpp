@@ -9,8 +9,8 @@ Limits Service::limits() const {
   limits.max_pixels = options.max_pixels;
   limits.max_triangles = options.max_triangles;
   limits.default_png_compression = options.png_compression;
-  if (std::optional<protocol::Hello> hello = pool ? pool->hello() : std::nullopt) {
-    const Limits& gl = hello->gl_limits;
+  if (const std::optional<Limits> gl_limits = pool ? pool->gl_limits() : std::nullopt) {
+    const Limits& gl = *gl_limits;
     limits.max_width = std::min(limits.max_width, gl.max_width);
     limits.max_height = std::min(limits.max_height, gl.max_height);
     limits.max_pixels = std::min(limits.max_pixels, gl.max_pixels);

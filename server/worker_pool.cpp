@@ -342,6 +342,12 @@ std::optional<protocol::Hello> WorkerPool::hello() const {
   return hello_;
 }
 
+std::optional<Limits> WorkerPool::gl_limits() const {
+  std::lock_guard lock(mutex_);
+  if (!hello_) return std::nullopt;
+  return hello_->gl_limits;
+}
+
 std::vector<WorkerStatus> WorkerPool::workers() const {
   std::lock_guard lock(mutex_);
   std::vector<WorkerStatus> result;

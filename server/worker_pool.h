@@ -60,6 +60,7 @@ class WorkerPool {
 
   bool ready() const;  // every worker has said hello
   std::optional<protocol::Hello> hello() const;  // the latest successful hello
+  std::optional<Limits> gl_limits() const;        // its GL limits, without copying the rest
   std::vector<WorkerStatus> workers() const;
   std::size_t queue_depth() const;
   std::size_t queue_capacity() const { return options_.queue_capacity; }

@@ -136,6 +136,11 @@ TEST_F(HttpRender, PngCompressionFlagIsTheDefaultLevel) {
   auto at_default = post(client, kSmallScene);
   ASSERT_TRUE(at_default);
   EXPECT_NE(at_default->get_header_value("ETag"), absent->get_header_value("ETag"));
+  // The schema this server publishes says so too (the web page's default).
+  auto openapi = nine.Get("/openapi.json");
+  ASSERT_TRUE(openapi);
+  const nlohmann::json scene_schema = nlohmann::json::parse(openapi->body)["components"]["schemas"]["Scene"];
+  EXPECT_EQ(scene_schema["properties"]["pngCompression"]["default"], 9);
 }
 
 TEST_F(HttpRender, GetWithSceneQueryEqualsPost) {
