@@ -187,6 +187,5 @@ int main(int argc, char** argv) {
   glint::bench::register_all(renderers);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  renderers.legacy.reset();  // before the Renderers: the last user of the display terminates it
   return 0;
 }

@@ -26,10 +26,6 @@ void MeshBuilder::triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c) {
   mesh_.indices.insert(mesh_.indices.end(), {a, b, c});
 }
 
-void MeshBuilder::triangles(std::span<const std::uint32_t> list) {
-  for (std::size_t i = 0; i + 2 < list.size(); i += 3) triangle(list[i], list[i + 1], list[i + 2]);
-}
-
 // The splits below are Mesa's, for GL's default last-vertex provoking
 // convention: src/gallium/auxiliary/draw/draw_decompose_tmp.h (the
 // `last_vertex_last` branches), which the draw module (and so llvmpipe) uses

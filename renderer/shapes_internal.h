@@ -30,7 +30,6 @@ class MeshBuilder {
   // same vertex twice covers no pixel in GL; it is dropped (freeglut's sphere
   // and cone strips repeat their pole vertex and produce such triangles).
   void triangle(std::uint32_t a, std::uint32_t b, std::uint32_t c);
-  void triangles(std::span<const std::uint32_t> list);        // GL_TRIANGLES
   void triangle_strip(std::span<const std::uint32_t> strip);  // GL_TRIANGLE_STRIP
   void triangle_fan(std::span<const std::uint32_t> fan);      // GL_TRIANGLE_FAN
   void quad_strip(std::span<const std::uint32_t> strip);      // GL_QUAD_STRIP

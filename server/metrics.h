@@ -43,7 +43,6 @@ class Metrics {
   void count_request(const std::string& route, const std::string& method, int status);
   void http_started() { ++http_in_flight_; }
   void http_finished() { --http_in_flight_; }
-  int http_in_flight() const { return http_in_flight_; }
 
   Histogram parse, queue, render, readback, encode, request;
 

@@ -65,7 +65,7 @@ int run_serve_command(int argc, char** argv) {
     return 1;
   }
   service.pool = std::make_unique<WorkerPool>(WorkerPoolOptions{
-      service.options.workers, static_cast<std::size_t>(service.options.queue), "/proc/self/exe", {"glint", "worker"}});
+      .workers = service.options.workers, .queue_capacity = static_cast<std::size_t>(service.options.queue)});
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "
             << service.options.workers << " render workers" << std::endl;
 

@@ -195,10 +195,8 @@ class TableEnvironment : public ::testing::Environment {
 
 class Conformance : public ::testing::TestWithParam<ConformanceCase> {
  protected:
-  // Both contexts live for the suite. The legacy one is made first and
-  // destroyed first: EglContext's destructor calls eglTerminate, which is
-  // not reference counted (EGL 1.5 §3.2), so whichever goes last must not
-  // need the display afterwards.
+  // Both contexts live for the suite, on one display (EglContext counts its
+  // users, so the last one to go terminates it, whichever that is).
   static void SetUpTestSuite() {
     // Mesa's surfaceless llvmpipe unless GLINT_EGL_PLATFORM=device asks for
     // a GPU driver's own fixed-function pipeline; the Renderer reads the

@@ -161,7 +161,7 @@ LegacyRenderer::~LegacyRenderer() {
   try {
     context_.make_current();
   } catch (const Error&) {
-    return;  // the display is gone (another EglContext terminated it): nothing left to free
+    return;  // a destructor must not throw: without the context there is nothing to free
   }
   glDeleteFramebuffers(1, &fbo_);
   glDeleteRenderbuffers(1, &color_rb_);

@@ -8,6 +8,7 @@
 #include <latch>
 #include <map>
 #include <random>
+#include <regex>
 #include <thread>
 
 #include "api/limits.h"
@@ -302,6 +303,21 @@ TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
   }
   EXPECT_EQ(labels, (std::map<std::string, int>{{"joined", kClients - 1}, {"miss", 1}}));
   EXPECT_EQ(metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1), renders_before + 1);
+}
+
+// The version /v1/info, the OpenAPI document and the ETags use is project(glint VERSION)
+// of the top CMakeLists.txt, read here from the file itself.
+TEST_F(HttpRender, VersionIsTheProjectsEverywhere) {
+  const std::string cmake = read_file(GLINT_SOURCE_DIR "/CMakeLists.txt");
+  std::smatch match;
+  ASSERT_TRUE(std::regex_search(cmake, match, std::regex(R"(project\(glint VERSION ([0-9.]+))")));
+  const std::string version = match[1];
+  auto client = server_->client();
+  auto info = client.Get("/v1/info");
+  auto openapi = client.Get("/openapi.json");
+  ASSERT_TRUE(info && openapi);
+  EXPECT_EQ(nlohmann::json::parse(info->body)["version"], version);
+  EXPECT_EQ(nlohmann::json::parse(openapi->body)["info"]["version"], version);
 }
 
 TEST_F(HttpRender, InfoReportsGlAndTheLimitsInForce) {
