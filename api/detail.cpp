@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <optional>
 #include <vector>
 
@@ -11,8 +12,6 @@
 
 namespace glint {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The largest singular value of the upper 3x3: sqrt of the largest
 // eigenvalue of M^T M, by power iteration (a bound, not an estimate, once
@@ -96,13 +95,10 @@ class SquareLighting {
       : scene_(scene), lights_(lights), modelview_(modelview) {
     const glm::dmat3 linear(modelview);
     normal_ = glm::transpose(glm::inverse(linear)) * glm::dvec3(0, 0, 1);
-    // Which side faces the viewer (as the reference renderer decides it).
+    // Which side faces the viewer, at the centre (as the reference renderer decides it).
     const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(0.5, 0.5, 0, 1));
-    const glm::dvec3 toward = scene.camera.projection == Projection::perspective
-                                  ? -centre
-                                  : glm::dvec3(0, 0, 1);
     const double winding = glm::determinant(linear) < 0 ? -1 : 1;
-    const bool back = glm::dot(winding * normal_, toward) < 0 && scene.light_model.two_side;
+    const bool back = scene.light_model.two_side && seen_from_back(scene.camera, winding * normal_, centre);
     material_ = back ? &object.back_material : &object.material;
     if (back) normal_ = -normal_;
   }
@@ -227,7 +223,7 @@ int chords_for(double radius, double error, int minimum, int cap) {
   if (!(error > 0)) return cap;
   const double ratio = error / radius;
   if (ratio >= 1) return std::min(minimum, cap);  // a sagitta of r: any polygon will do
-  const double n = kPi / std::acos(1 - ratio);
+  const double n = std::numbers::pi / std::acos(1 - ratio);
   if (!(n < cap)) return cap;
   return std::clamp(static_cast<int>(std::ceil(n - 1e-9)), minimum, cap);
 }
@@ -237,7 +233,7 @@ double pixels_per_unit(const Scene& scene, const glm::dvec3& centre, double radi
   if (c.projection == Projection::ortho)
     return std::max(scene.width / (c.right - c.left), scene.height / (c.top - c.bottom));
   const double nearest = std::max(-centre.z - radius, c.near_plane);
-  const double half_height = std::tan(c.fovy_deg * kPi / 360.0) * nearest;
+  const double half_height = std::tan(c.fovy_deg * std::numbers::pi / 360.0) * nearest;
   return scene.height / (2 * half_height);  // square pixels: the same along x
 }
 

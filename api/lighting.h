@@ -37,6 +37,13 @@ struct LitColor {
   glm::dvec4 sum() const;   // the colour sum (§3.9), clamped
 };
 
+// Whether a surface is seen from its back at an eye-space point: its
+// eye-space normal, turned by the modelling's handedness as window-space
+// winding is (§2.14.1 eq. 2.6), points away from the viewer -- from the point
+// to the eye for a perspective view; +z for ortho, whatever near and far are
+// (a far plane nearer than the near one reverses the ray, not the winding).
+bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye, const glm::dvec3& position_eye);
+
 // The equation at one point. position: eye space; normal: eye space, any
 // length (normalized here, as GL_NORMALIZE does; zero stays zero).
 LitColor light_point(const LightModel& model, const std::vector<EyeLight>& lights,

@@ -8,18 +8,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "api/limits.h"
+
 namespace glint {
 namespace {
 
 using Count = std::int64_t;
 
-// GLU's quad.c draws at most CACHE_SIZE - 1 = 239 slices (renderer/shapes_glu.cpp).
-constexpr int kGluMaxSlices = 239;
-
 // gluDisk(inner, outer, slices, loops): a fan of `slices` for the innermost
 // loop when inner == 0, a quad strip (2 per slice) for every other loop.
 Count glu_disk(double inner, double outer, int slices, int loops) {
-  slices = std::min(slices, kGluMaxSlices);
+  slices = std::min(slices, kMaxGluSlices);  // GLU cuts, as renderer/shapes_glu.cpp
   if (slices < 2 || loops < 1 || outer <= 0.0 || inner < 0.0 || inner > outer) return 0;
   const Count strip_loops = inner == 0.0 ? loops - 1 : loops;
   return (inner == 0.0 ? slices : 0) + strip_loops * 2 * slices;
@@ -27,7 +26,7 @@ Count glu_disk(double inner, double outer, int slices, int loops) {
 
 // gluCylinder's side: a quad strip per stack; nothing when GLU rejects it.
 Count glu_cylinder_side(double radius, double height, int slices, int stacks) {
-  slices = std::min(slices, kGluMaxSlices);
+  slices = std::min(slices, kMaxGluSlices);
   if (slices < 2 || stacks < 1 || radius < 0.0 || height < 0.0) return 0;
   // quad.c's length test, in its types: sqrt(0f * 0f + height^2) as a float.
   if (static_cast<float>(std::sqrt(0.0f * 0.0f + height * height)) == 0.0f) return 0;

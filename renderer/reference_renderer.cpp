@@ -145,15 +145,6 @@ glm::dvec3 rescaled(const glm::dvec3& v) {
   return largest > 0 && std::isfinite(largest) ? v / largest : v;
 }
 
-// The direction from the point to the viewer that window-space winding
-// measures facing against (§2.14.1 eq. 2.6): from the point to the eye for
-// a perspective view; +z for ortho, whatever near and far are (a far plane
-// nearer than the near one reverses the ray, not the winding).
-glm::dvec3 toward_viewer(const SceneSetup& setup, const glm::dvec3& position_eye) {
-  return setup.scene.camera.projection == Projection::perspective ? -position_eye
-                                                                  : glm::dvec3(0, 0, 1);
-}
-
 // One sub-sample's colour: the nearest hit lit, or the background.
 glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
   std::optional<SceneHit> nearest;
@@ -166,7 +157,7 @@ glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
   const glm::dvec3 normal_eye = rescaled(object.normal_matrix * rescaled(nearest->hit.normal));
   const glm::dvec3 facing_eye =
       object.winding_sign * (object.normal_matrix * rescaled(nearest->hit.facing_normal));
-  const bool back = glm::dot(facing_eye, toward_viewer(setup, nearest->position_eye)) < 0;
+  const bool back = seen_from_back(setup.scene.camera, facing_eye, nearest->position_eye);
   const bool two_side = setup.scene.light_model.two_side;
   const Material& material =
       back && two_side ? object.object->back_material : object.object->material;

@@ -26,12 +26,14 @@
 #include <cstdint>
 #include <vector>
 
+#include "api/limits.h"
 #include "renderer/shapes_internal.h"
 
 namespace glint::shapes_detail {
 namespace {
 
 constexpr int kCacheSize = 240;                 // quad.c's CACHE_SIZE
+static_assert(kCacheSize - 1 == kMaxGluSlices, "the validator's slice limit is what GLU draws");
 constexpr double kPi = 3.14159265358979323846;  // quad.c's PI
 
 int clamp_slices(int slices) { return slices >= kCacheSize ? kCacheSize - 1 : slices; }
