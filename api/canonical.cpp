@@ -62,7 +62,8 @@ json object_json(const Scene& scene, const Object& object) {
   // so that the text parses back (an object's own auto may not give them) and
   // counts that change nothing give the same text, hence the same ETag.
   if (is_automatic(scene, object))
-    for (const std::string_view name : auto_parameters(object.shape.kind)) out.erase(std::string(name));
+    for (const std::string_view name : auto_parameters(object.shape.kind))
+      out.erase(std::string(name));
   out["transform"] = json::array();
   for (const TransformStep& step : object.transform) out["transform"].push_back(step_json(step));
   out["material"] = detail::fields_json(material_fields(), object.material);

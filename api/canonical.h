@@ -1,6 +1,7 @@
 // The canonical form of a Scene: every field written out with its default
 // applied, in a fixed order, so that equivalent requests give the same text
-// (and so the same ETag and cache key). parse_scene(canonical_json(s)) == s.
+// (and so the same ETag and cache key). parse_scene(canonical_json(s)) == s
+// for every s that parse_scene gave (it resets what detail "auto" chooses).
 #pragma once
 
 #include <string>

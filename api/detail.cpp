@@ -98,7 +98,8 @@ class SquareLighting {
     // Which side faces the viewer, at the centre (as the reference renderer decides it).
     const glm::dvec3 centre = glm::dvec3(modelview * glm::dvec4(0.5, 0.5, 0, 1));
     const double winding = glm::determinant(linear) < 0 ? -1 : 1;
-    const bool back = scene.light_model.two_side && seen_from_back(scene.camera, winding * normal_, centre);
+    const bool back =
+        scene.light_model.two_side && seen_from_back(scene.camera, winding * normal_, centre);
     material_ = back ? &object.back_material : &object.material;
     if (back) normal_ = -normal_;
   }

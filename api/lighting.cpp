@@ -91,7 +91,8 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
   return out;
 }
 
-bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye, const glm::dvec3& position_eye) {
+bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye,
+                    const glm::dvec3& position_eye) {
   const glm::dvec3 toward_viewer =
       camera.projection == Projection::perspective ? -position_eye : glm::dvec3(0, 0, 1);
   return glm::dot(facing_normal_eye, toward_viewer) < 0;

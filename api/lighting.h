@@ -42,7 +42,8 @@ struct LitColor {
 // winding is (§2.14.1 eq. 2.6), points away from the viewer -- from the point
 // to the eye for a perspective view; +z for ortho, whatever near and far are
 // (a far plane nearer than the near one reverses the ray, not the winding).
-bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye, const glm::dvec3& position_eye);
+bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye,
+                    const glm::dvec3& position_eye);
 
 // The equation at one point. position: eye space; normal: eye space, any
 // length (normalized here, as GL_NORMALIZE does; zero stays zero).

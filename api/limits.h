@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 
 namespace glint {
 
@@ -18,12 +19,15 @@ inline constexpr int kMaxGluSlices = 239;        // gluCylinder, gluDisk: GLU's 
 // Per-server limits, enforced by the validator before any GL work. The
 // renderer reports GL's own limits (GL_MAX_SAMPLES, GL_MAX_RENDERBUFFER_SIZE)
 // and the server narrows them with its flags.
+inline constexpr std::int64_t kNoTriangleLimit = std::numeric_limits<std::int64_t>::max();
+inline constexpr double kMaxIndex = 4294967295.0;  // mesh indices are uint32
+
 struct Limits {
   int max_width = 4096;
   int max_height = 4096;
   std::int64_t max_pixels = 4096LL * 4096LL;
   int max_samples = 8;
-  std::int64_t max_triangles = 4'000'000;  // int64 max: not counted at all
+  std::int64_t max_triangles = 4'000'000;  // kNoTriangleLimit: not counted at all
   int default_png_compression = 1;  // what an absent pngCompression means on this server
 };
 

@@ -5,7 +5,6 @@
 #include "api/parse.h"
 
 #include <algorithm>
-#include <limits>
 #include <map>
 
 #include "api/detail.h"
@@ -145,12 +144,13 @@ void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scen
                    std::to_string(scene.height) + " = " + std::to_string(pixels));
   // What will be drawn: with detail "auto", the counts it chooses. Not
   // counted without a limit (a worker parses what its server has checked).
-  if (ctx.limits().max_triangles == std::numeric_limits<std::int64_t>::max()) return;
-  const std::int64_t triangles = drawn_triangles(scene);
-  if (triangles > ctx.limits().max_triangles)
-    ctx.report("/objects", "too_many_triangles",
-               "expected at most " + std::to_string(ctx.limits().max_triangles) +
-                   " triangles in all (this server's limit), got " + std::to_string(triangles));
+  if (ctx.limits().max_triangles != kNoTriangleLimit) {
+    const std::int64_t triangles = drawn_triangles(scene);
+    if (triangles > ctx.limits().max_triangles)
+      ctx.report("/objects", "too_many_triangles",
+                 "expected at most " + std::to_string(ctx.limits().max_triangles) +
+                     " triangles in all (this server's limit), got " + std::to_string(triangles));
+  }
 }
 
 // Keeps the first kMaxProblems and one too_many_problems after them.
@@ -193,7 +193,13 @@ void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& docum
 // Under detail "auto" the counts auto chooses are not the scene's (a
 // scene-wide auto overrides any an object gives): reset to the kind's
 // defaults, so that scenes drawn the same are equal, canonical text included.
+// So are auto's targets when no object is automatic.
 void reset_auto_parameters(Scene& scene) {
+  if (!any_automatic(scene)) {
+    const Scene defaults;
+    scene.max_pixel_error = defaults.max_pixel_error;
+    scene.max_shading_error = defaults.max_shading_error;
+  }
   for (Object& object : scene.objects) {
     if (!is_automatic(scene, object)) continue;
     const std::span<const std::string_view> chosen = auto_parameters(object.shape.kind);

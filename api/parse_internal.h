@@ -21,7 +21,6 @@ namespace glint::detail {
 
 // More than this many problems in one document end with one too_many_problems.
 inline constexpr std::size_t kMaxProblems = 100;
-inline constexpr double kMaxIndex = 4294967295.0;  // mesh indices are uint32
 
 class Context {
  public:

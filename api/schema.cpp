@@ -56,7 +56,7 @@ json value_schema(const FieldSpec& spec, const Limits& limits) {
       return {{"type", "array"}, {"items", {{"type", "number"}}}};
     case ValueType::index_array:
       return {{"type", "array"},
-              {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", detail::kMaxIndex}}}};
+              {"items", {{"type", "integer"}, {"minimum", 0}, {"maximum", kMaxIndex}}}};
     case ValueType::int_pair:
       schema = numbers(2, "integer");
       add_bounds(schema["items"], spec, limits);

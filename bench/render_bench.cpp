@@ -20,8 +20,8 @@
 #include <vector>
 
 #include "bench/bench_scenes.h"
-#include "renderer/clock.h"
 #include "renderer/allocator.h"
+#include "renderer/clock.h"
 #include "renderer/egl_context.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
@@ -29,7 +29,6 @@
 
 namespace glint::bench {
 namespace {
-
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -129,8 +128,7 @@ void register_pipeline(Renderers& r, const NamedScene& s, int size) {
           const Image image = r.specialized->render(s.scene, &stats);
           const auto start = Clock::now();
           bytes = encode_image(image).size();
-          const double encode_ms =
-              ms_since(start);
+          const double encode_ms = ms_since(start);
           render.push_back(stats.timings.render_ms);
           readback.push_back(stats.timings.readback_ms);
           encode.push_back(encode_ms);

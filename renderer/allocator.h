@@ -4,8 +4,8 @@
 // per-frame bins) to the kernel, so every render page-faults them in again:
 // at 1024x1024 that cost ~40 ms a request (docs/PERFORMANCE.md). Keeping
 // freed memory makes repeated renders pay for it once. Render workers and the
-// HTTP process (which receives every PNG) call this at start-up; so does
-// glint_sweep, so that it measures what a worker does. The cost: a process
+// HTTP process (which receives every PNG) call this at start-up; so do
+// glint_sweep and glint_bench, so that they measure what a worker does. The cost: a process
 // keeps up to 512 MiB of freed heap instead of returning it.
 #pragma once
 

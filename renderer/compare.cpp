@@ -3,6 +3,7 @@
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
 
+#include <cassert>
 #include <cmath>
 #include <string>
 
@@ -88,9 +89,9 @@ ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b) {
 }
 
 DecodedImage decoded_channels(const Image& image, int channels) {
-  if (channels < 1 || channels > 4) throw Error("compare: channels must be 1 to 4");
-  if (image.rgba8.size() != static_cast<std::size_t>(image.width) * image.height * 4)
-    throw Error("compare: not an 8-bit RGBA image");
+  assert(channels >= 1 && channels <= 4 && "decoded_channels(): channels must be 1 to 4");
+  assert(image.rgba8.size() == static_cast<std::size_t>(image.width) * image.height * 4 &&
+         "decoded_channels(): not an 8-bit RGBA image");
   DecodedImage out{image.width, image.height, channels, {}};
   out.pixels.reserve(image.rgba8.size() / 4 * channels);
   for (std::size_t p = 0; p < image.rgba8.size(); p += 4)

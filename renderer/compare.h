@@ -32,7 +32,8 @@ ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b);
 
 // An 8-bit image's first `channels` channels (3: RGB, alpha left out) as a
 // DecodedImage in [0,1], as decode_image() gives a PNG: for comparing images
-// rendered in-process with compare_images().
+// rendered in-process with compare_images(). The image must be 8-bit RGBA
+// (asserted).
 DecodedImage decoded_channels(const Image& image, int channels);
 
 // The largest channel error of each pixel through OIIO's "inferno" colour

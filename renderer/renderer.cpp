@@ -6,8 +6,8 @@
 
 #include "api/lighting.h"
 #include "api/parse.h"
-#include "renderer/clock.h"
 #include "api/presets.h"
+#include "renderer/clock.h"
 #include "renderer/egl_context.h"
 #include "renderer/error.h"
 #include "renderer/framebuffer.h"
@@ -29,7 +29,6 @@ void check_gl(const char* where) {
 }
 
 namespace {
-
 
 std::string gl_string(GLenum name) {
   const auto* text = reinterpret_cast<const char*>(glGetString(name));

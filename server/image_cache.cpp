@@ -2,14 +2,14 @@
 
 namespace glint {
 
-std::shared_ptr<const CachedImage> ImageCache::find(const std::string& key) {
+std::shared_ptr<const CachedImage> ImageCache::find(const std::string& key, bool counted) {
   std::lock_guard lock(mutex_);
   auto it = index_.find(key);
   if (it == index_.end()) {
-    ++misses_;
+    if (counted) ++misses_;
     return nullptr;
   }
-  ++hits_;
+  if (counted) ++hits_;
   recency_.splice(recency_.begin(), recency_, it->second);
   return it->second->second;
 }

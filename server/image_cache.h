@@ -23,8 +23,9 @@ class ImageCache {
  public:
   explicit ImageCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}
 
-  // nullptr on a miss; counts the hit or miss.
-  std::shared_ptr<const CachedImage> find(const std::string& key);
+  // nullptr on a miss; counts the hit or miss unless told not to (a second
+  // look for the same request).
+  std::shared_ptr<const CachedImage> find(const std::string& key, bool counted = true);
   // An image larger than the whole budget is not kept.
   void insert(const std::string& key, std::shared_ptr<const CachedImage> image);
 

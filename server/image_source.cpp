@@ -90,6 +90,15 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
     result.outcome.render_ms = result.outcome.readback_ms = result.outcome.encode_ms = 0;
     return result;
   }
+  // A flight may have landed between the lookup above and join(): it cached
+  // its image before it left, so look again before rendering it twice (the
+  // request stays counted as the miss it first was).
+  if (std::shared_ptr<const CachedImage> cached = service.cache.find(etag, /*counted=*/false)) {
+    result.image = std::move(cached);
+    result.source = ImageSourceKind::cache;
+    service.flights.land(etag, lead, result);
+    return result;
+  }
   try {
     RenderOutcome outcome = service.pool->render(std::move(canonical), deadline);
     if (outcome.status == RenderOutcome::Status::ok) {

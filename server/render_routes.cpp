@@ -13,7 +13,6 @@
 namespace glint {
 namespace {
 
-
 void send_image(httplib::Response& res, const std::string& etag, const CachedImage& image) {
   res.status = 200;
   res.set_header("ETag", etag);

@@ -23,8 +23,6 @@
 namespace glint {
 namespace {
 
-
-
 std::int64_t unix_ms_now() {
   return std::chrono::duration_cast<std::chrono::milliseconds>(
              std::chrono::system_clock::now().time_since_epoch())
@@ -36,7 +34,7 @@ std::int64_t unix_ms_now() {
 Limits trusted_limits(const Renderer& renderer) {
   Limits limits = renderer.gl_limits();
   limits.max_pixels = std::int64_t{limits.max_width} * limits.max_height;
-  limits.max_triangles = std::numeric_limits<std::int64_t>::max();
+  limits.max_triangles = kNoTriangleLimit;
   return limits;
 }
 

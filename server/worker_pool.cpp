@@ -25,7 +25,6 @@ constexpr auto kHelloTimeout = std::chrono::seconds(60);
 constexpr auto kIdleCheck = std::chrono::milliseconds(200);
 constexpr auto kRestartBackoff = std::chrono::seconds(1);
 
-
 // Waits until fd is readable (or hung up) or the time point passes.
 bool wait_readable(int fd, Clock::time_point until) {
   for (;;) {

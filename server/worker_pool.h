@@ -22,7 +22,6 @@
 
 namespace glint {
 
-
 struct RenderOutcome {
   enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down };
   Status status = Status::ok;

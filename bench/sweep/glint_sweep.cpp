@@ -59,7 +59,6 @@ using glint::Clock;
 using glint::ms_since;
 using json = nlohmann::json;
 
-
 double median(std::vector<double> values) {
   std::sort(values.begin(), values.end());
   const std::size_t n = values.size();

@@ -45,6 +45,9 @@ class RandomScene {
     maybe(d, "samples", json(1 << integer(0, 3)));
     maybe(d, "format", pick({"png", "png16", "exr"}));
     maybe(d, "shadeModel", pick({"flat", "smooth", "phong"}));
+    maybe(d, "detail", pick({"fixed", "auto"}));
+    maybe(d, "maxPixelError", number(0.05, 4));
+    maybe(d, "maxShadingError", number(0.25, 8));
     maybe(d, "lightModel",
           json{{"ambient", color()},
                {"twoSide", coin()},
@@ -148,6 +151,11 @@ class RandomScene {
     if (coin()) o["material"] = coin() ? json("a") : material();
     if (coin()) o["backMaterial"] = "b";
     maybe(o, "shadeModel", pick({"flat", "smooth", "phong"}));
+    if (coin()) {
+      o["detail"] = pick({"fixed", "auto"});
+      if (o["detail"] == "auto")  // an object's own auto may not give what auto chooses
+        for (const char* chosen : {"slices", "stacks", "sides", "rings", "subdivisions"}) o.erase(chosen);
+    }
     o["transform"] = json::array();
     for (int i = integer(0, 3); i > 0; --i) o["transform"].push_back(step());
     return o;
@@ -190,6 +198,9 @@ TEST(Canonical, EquivalentInputsGiveTheSameText) {
   // Under a scene-wide auto, counts auto chooses change nothing drawn.
   same(R"({"detail": "auto", "objects": [{"shape": "sphere", "slices": 7, "stacks": 5}]})",
        R"({"detail": "auto", "objects": [{"shape": "sphere"}]})");
+  // With nothing automatic, auto's targets change nothing drawn either.
+  same(R"({"maxPixelError": 0.1, "maxShadingError": 3, "objects": [{"shape": "sphere"}]})",
+       R"({"objects": [{"shape": "sphere"}]})");
 }
 
 // An object's own auto may not give what auto chooses, so the canonical text

@@ -2,8 +2,6 @@
 // "maxPixelError" at scene level; additive, with defaults that change nothing.
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include "api/detail.h"
 #include "api/triangle_count.h"
 #include "tests/api/api_test_helpers.h"
@@ -113,15 +111,16 @@ TEST(Detail, DrawnTrianglesAreTheResolvedScenesTriangles) {
             triangle_count(resolve_detail(s).objects[0].shape) + fixed_sphere + 1);
 }
 
-// A worker parses with no triangle limit (its server checked): nothing counted.
-TEST(Detail, NoTriangleLimitNoCount) {
+// A worker parses with no triangle limit (its server checked); that it then
+// skips the count is for speed and not observable: what is, is that any count passes.
+TEST(Detail, NoTriangleLimitAcceptsAnyCount) {
   std::string objects;
   for (int i = 0; i < 3; ++i)
     objects += std::string(i ? "," : "") + R"({"shape": "sphere", "slices": 1000, "stacks": 1000})";
   const std::string text = R"({"objects": [)" + objects + "]}";  // 5 994 000 triangles
   EXPECT_FALSE(parse_scene_text(text).ok());
   Limits unlimited;
-  unlimited.max_triangles = std::numeric_limits<std::int64_t>::max();
+  unlimited.max_triangles = kNoTriangleLimit;
   EXPECT_TRUE(parse_scene_text(text, unlimited).ok());
 }
 

@@ -70,10 +70,6 @@ TEST(Compare, ShapesMustAgree) {
   tall.width = 2;
   tall.height = 2;
   EXPECT_THROW(compare_images(decoded_channels(a, 3), decoded_channels(tall, 3)), Error);
-  EXPECT_THROW(decoded_channels(a, 5), Error);
-  Image short_of_bytes = a;
-  short_of_bytes.rgba8.pop_back();
-  EXPECT_THROW(decoded_channels(short_of_bytes, 3), Error);
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <regex>
 #include <thread>
 
+#include "api/detail.h"
 #include "api/limits.h"
 #include "api/parse.h"
 #include "api/schema.h"
@@ -263,17 +264,32 @@ TEST_F(HttpRender, ManyConcurrentClientsGetCorrectIdenticalImages) {
   EXPECT_EQ(metrics_value(client, "glint_cache_hits_total").value_or(-1), 0);  // every one was rendered
 }
 
-// Identical concurrent misses are one render (single-flight): with the cache
-// off, so a hit cannot stand in for a join, N clients released together ask
-// for one slow scene (the CPU reference, ~0.5 s here, against the few ms the
-// requests take to arrive): one renders, N - 1 say "joined", the render
-// histogram counts one render, and every body is the same image.
+// Identical concurrent misses are one render (single-flight). The cache is
+// off, so a hit cannot stand in for a join; and the window is made by
+// structure, not by timing: one worker, busy with another (slow) scene
+// before the N clients are released, so the identical scene's leader waits
+// in the queue while the rest arrive. Then: one "miss", N - 1 "joined", two
+// renders in the histogram (the blocker and the one), the same image for all.
 TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
-  ServerProcess uncached({"--workers", "2", "--cache-bytes", "0"});
+  ServerProcess uncached({"--workers", "1", "--cache-bytes", "0"});
   ASSERT_TRUE(uncached.wait_ready()) << uncached.stderr_text();
   auto probe = uncached.client();
-  const double renders_before = metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1);
-  const std::string scene = R"({"width": 128, "height": 128, "renderer": "reference",
+  const auto renders = [&] { return metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1); };
+  const double renders_before = renders();
+  std::thread blocker([&] {
+    auto client = uncached.client();
+    auto res = post(client, R"({"width": 256, "height": 256, "renderer": "reference",
+        "background": 0.125, "objects": [{"shape": "torus"}]})");
+    EXPECT_TRUE(res && res->status == 200);
+  });
+  bool busy = false;  // the worker has taken the blocker (up to 30 s)
+  for (int tries = 0; tries < 3000 && !busy; ++tries) {
+    busy = metrics_value(probe, "glint_renders_in_flight").value_or(0) >= 1;
+    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_TRUE(busy) << uncached.stderr_text();
+
+  const std::string scene = R"({"width": 64, "height": 64, "renderer": "reference",
       "background": 0.0625, "objects": [{"shape": "torus"}]})";
   constexpr int kClients = 6;
   struct Answer {
@@ -286,12 +302,14 @@ TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
   for (int c = 0; c < kClients; ++c)
     clients.emplace_back([&, c] {
       auto mine = uncached.client();
+      mine.set_keep_alive(true);
       mine.Get("/healthz");  // connected before the start, so all arrive together
       start.arrive_and_wait();
       if (auto res = post(mine, scene))
         results[c] = {res->status, res->body, res->get_header_value("Server-Timing")};
     });
   for (auto& thread : clients) thread.join();
+  blocker.join();
   std::map<std::string, int> labels;
   for (const Answer& answer : results) {
     ASSERT_EQ(answer.status, 200) << answer.body;
@@ -302,7 +320,7 @@ TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
     ++labels[answer.timing.substr(at + 11, answer.timing.find(',', at) - at - 11)];
   }
   EXPECT_EQ(labels, (std::map<std::string, int>{{"joined", kClients - 1}, {"miss", 1}}));
-  EXPECT_EQ(metrics_value(probe, "glint_render_duration_seconds_count").value_or(-1), renders_before + 1);
+  EXPECT_EQ(renders(), renders_before + 2);
 }
 
 // The version /v1/info, the OpenAPI document and the ETags use is project(glint VERSION)
@@ -346,9 +364,12 @@ TEST_F(HttpRender, PerObjectAutoRendersThroughTheWorker) {
   ASSERT_TRUE(res);
   ASSERT_EQ(res->status, 200) << res->body;
   EXPECT_TRUE(is_png(res->body));
-  const std::string triangles = res->get_header_value("X-Glint-Triangles");
-  EXPECT_FALSE(triangles.empty());
-  EXPECT_NE(triangles, "960");
+  const ParseResult parsed = parse_scene_text(R"({"width": 64, "height": 64,
+      "objects": [{"shape": "sphere", "detail": "auto"}]})");
+  ASSERT_TRUE(parsed.ok());
+  const std::int64_t chosen = drawn_triangles(*parsed.scene);
+  EXPECT_NE(chosen, 960);  // the scene still tests auto: it chose other counts
+  EXPECT_EQ(res->get_header_value("X-Glint-Triangles"), std::to_string(chosen));
 }
 
 TEST_F(HttpRender, PresetSceneIsAValidScene) {

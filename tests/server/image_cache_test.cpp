@@ -23,6 +23,15 @@ TEST(ImageCache, MissThenHitCountsBoth) {
   EXPECT_EQ(cache.misses(), 1u);
 }
 
+TEST(ImageCache, ASecondLookUncounted) {
+  ImageCache cache(1000);
+  EXPECT_EQ(cache.find("a", false), nullptr);
+  cache.insert("a", image_of(10));
+  EXPECT_NE(cache.find("a", false), nullptr);
+  EXPECT_EQ(cache.hits(), 0u);
+  EXPECT_EQ(cache.misses(), 0u);
+}
+
 TEST(ImageCache, EvictsLeastRecentlyUsedByBytes) {
   ImageCache cache(300);
   cache.insert("a", image_of(100));

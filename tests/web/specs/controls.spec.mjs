@@ -218,7 +218,7 @@ test('a fast drag sends few requests and the image shown is the last scene\'s', 
   // kMinMaxWaitMs since the first change after the previous request, so at most
   // span / kMinMaxWaitMs of those; plus one per pause of kDebounceMs or more (a slow timer
   // on a busy machine; 1 ms of slack for timer rounding) and the one after the last event.
-  // 40 events exactly 16 ms apart would allow 8 + 1 = 9; the page's own work per event
+  // 40 events exactly 16 ms apart (624 ms) would allow 7 + 1 = 8; the page's own work per event
   // stretches the gaps (here 830–1080 ms in all, 4–12 pauses: bounds 15–26, 7–9 sent).
   const span = events.at(-1).done - events[0].at;
   const pauses = events.slice(1).filter((e, i) => e.at - events[i].at >= kDebounceMs - 1).length;

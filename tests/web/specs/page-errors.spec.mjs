@@ -19,3 +19,11 @@ test('the page-error guard sees console.error and uncaught exceptions and passes
   expectPageErrors(/^uncaught Error: provoked/);
   expect(undeclared(pageErrors)).toEqual([]);
 });
+
+// And the check after the test: an undeclared error fails a test whose own
+// steps all passed (test.fail: this one must fail, and only the guard can fail it).
+test.fail('a test whose page logs an undeclared error fails after its steps', async ({ page, pageErrors }) => {
+  await openPage(page);
+  await page.evaluate(() => console.error('provoked: not declared'));
+  await expect.poll(() => pageErrors.seen.length).toBe(1);
+});
