@@ -6,11 +6,6 @@
 namespace glint {
 namespace {
 
-glm::dvec3 safe_normalize(const glm::dvec3& v) {
-  const double len = glm::length(v);
-  return len > 0 ? v / len : glm::dvec3(0);
-}
-
 // x^e with x^0 = 1 (GL's (n.h)^0 = 1 even where n.h = 0).
 double power(double x, double e) { return e == 0 ? 1.0 : std::pow(x, e); }
 
@@ -27,13 +22,17 @@ std::vector<EyeLight> eye_lights(const Scene& scene) {
     const glm::dvec4 p = m * light.position;
     EyeLight eye;
     eye.positional = !light.directional();
-    if (eye.positional)
-      eye.position = glm::dvec3(p) / p.w;
-    else
-      eye.direction = safe_normalize(glm::dvec3(p));
+    if (eye.positional) {
+      // A tiny w under a large xyz can leave double's range: the light is
+      // then as far as a double says, 1e300, in its direction (its true
+      // attenuation is smaller still).
+      const glm::dvec3 at = glm::dvec3(p) / p.w;
+      eye.position = std::isfinite(length_of(at)) ? at : normalized(glm::dvec3(p) * (p.w < 0 ? -1.0 : 1.0)) * 1e300;
+    } else
+      eye.direction = normalized(glm::dvec3(p));
     eye.attenuation = {light.constant_attenuation, light.linear_attenuation, light.quadratic_attenuation};
     eye.spot = light.spot();
-    eye.spot_direction = safe_normalize(glm::dmat3(m) * light.spot_direction);
+    eye.spot_direction = normalized(glm::dmat3(m) * light.spot_direction);
     eye.spot_cos_cutoff = std::cos(light.spot_cutoff_deg * M_PI / 180.0);
     eye.spot_exponent = light.spot_exponent;
     eye.ambient = light.ambient;
@@ -50,8 +49,8 @@ glm::dvec4 LitColor::sum() const {
 
 LitColor light_point(const LightModel& model, const std::vector<EyeLight>& lights,
                      const Material& material, const glm::dvec3& position, glm::dvec3 normal) {
-  const glm::dvec3 n = safe_normalize(normal);
-  const glm::dvec3 view_dir = model.local_viewer ? safe_normalize(-position) : glm::dvec3(0, 0, 1);
+  const glm::dvec3 n = normalized(normal);
+  const glm::dvec3 view_dir = model.local_viewer ? normalized(-position) : glm::dvec3(0, 0, 1);
   glm::dvec3 primary = glm::dvec3(material.emission) + glm::dvec3(material.ambient) * glm::dvec3(model.ambient);
   glm::dvec3 secondary(0);
   for (const EyeLight& light : lights) {
@@ -59,9 +58,13 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
     double factor = 1;
     if (light.positional) {
       const glm::dvec3 to_light = light.position - position;
-      const double d = glm::length(to_light);
+      const double d = length_of(to_light);  // a light at 1e300 too
       light_dir = d > 0 ? to_light / d : n;  // a light on the surface: see lighting.glsl
-      factor = 1 / (light.attenuation.x + (light.attenuation.y + light.attenuation.z * d) * d);
+      // GL's 0 x inf = 0 (§2.1.1): a zero coefficient adds nothing, however far.
+      double denominator = light.attenuation.x;
+      if (light.attenuation.y != 0) denominator += light.attenuation.y * d;
+      if (light.attenuation.z != 0) denominator += light.attenuation.z * d * d;
+      factor = 1 / denominator;
     }
     if (light.spot) {
       const double c = glm::dot(-light_dir, light.spot_direction);
@@ -74,7 +77,7 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
     if (n_dot_l > 0) {  // the specular gate f_i
       const double base = model.specular_term == SpecularTerm::reflection
                               ? glm::dot(glm::reflect(-light_dir, n), view_dir)
-                              : glm::dot(n, safe_normalize(light_dir + view_dir));
+                              : glm::dot(n, normalized(light_dir + view_dir));
       specular = power(std::max(base, 0.0), material.shininess) * glm::dvec3(material.specular) *
                  glm::dvec3(light.specular);
     }

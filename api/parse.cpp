@@ -5,6 +5,8 @@
 #include "api/parse.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
 #include "api/detail.h"
@@ -45,8 +47,9 @@ void check_view(Context& ctx, const std::string& pointer, const Camera& camera) 
                    vec_text(camera.center));
     return;
   }
-  const double side = glm::length(glm::cross(forward, camera.up));
-  if (!(side > 1e-9 * glm::length(forward) * glm::length(camera.up)))
+  const glm::dvec3 f = rescaled(forward), u = rescaled(camera.up);  // no overflow at 1e300
+  const double side = glm::length(glm::cross(f, u));
+  if (!(side > 1e-9 * glm::length(f) * glm::length(u)))
     ctx.report(child(pointer, "up"), "degenerate_view",
                "expected a non-zero direction not parallel to center - eye " + vec_text(forward) +
                    ", got " + vec_text(camera.up));
@@ -142,6 +145,16 @@ void check_totals(Context& ctx, const std::vector<Problem>& problems, const Scen
                "expected width × height <= " + std::to_string(ctx.limits().max_pixels) +
                    " pixels (this server's limit), got " + std::to_string(scene.width) + " × " +
                    std::to_string(scene.height) + " = " + std::to_string(pixels));
+  // An EXR holds the background as 32-bit floats, unclamped (a lit colour is
+  // clamped to [0, 1] first): beyond float range it would be infinite.
+  constexpr double kFloatMax = std::numeric_limits<float>::max();
+  const glm::dvec4& b = scene.background;
+  if (scene.format == ImageFormat::exr &&
+      std::max({std::abs(b.r), std::abs(b.g), std::abs(b.b), std::abs(b.a)}) > kFloatMax)
+    ctx.report("/background", "out_of_range",
+               "expected components within ±" + number_text(kFloatMax) +
+                   " with format \"exr\" (written as 32-bit floats), got [" + number_text(b.r) + ", " +
+                   number_text(b.g) + ", " + number_text(b.b) + ", " + number_text(b.a) + "]");
   // What will be drawn: with detail "auto", the counts it chooses. Not
   // counted without a limit (a worker parses what its server has checked).
   if (ctx.limits().max_triangles != kNoTriangleLimit) {

@@ -2,6 +2,7 @@
 // the GL 2.1 fixed-function pipeline and GLU 9.0 compute them, in double.
 #include "api/scene.h"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <glm/gtc/type_ptr.hpp>
@@ -93,9 +94,28 @@ glm::dmat4 model_matrix(const std::vector<TransformStep>& steps) {
 
 // gluLookAt as GLU 9.0's libutil/project.c computes it: side = f × up and
 // up' = side × f, with only f and side normalized.
+glm::dvec3 rescaled(const glm::dvec3& v) {
+  const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  return largest > 0 && std::isfinite(largest) ? v / largest : v;
+}
+
+double length_of(const glm::dvec3& v) {
+  const double plain = glm::length(v);
+  if (plain > 1e-150 && plain < 1e150) return plain;  // the squares neither overflowed nor underflowed
+  const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+  return largest > 0 && std::isfinite(largest) ? largest * glm::length(v / largest) : plain;
+}
+
+glm::dvec3 normalized(const glm::dvec3& v) {
+  const double length = length_of(v);
+  return length > 0 ? v / length : glm::dvec3(0);
+}
+
 glm::dmat4 view_matrix(const Camera& camera) {
-  const glm::dvec3 forward = glm::normalize(camera.center - camera.eye);
-  const glm::dvec3 side = glm::normalize(glm::cross(forward, camera.up));
+  // Robust forms: an eye at 1e300 is still a direction (the validator
+  // accepts any finite number).
+  const glm::dvec3 forward = normalized(camera.center - camera.eye);
+  const glm::dvec3 side = normalized(glm::cross(forward, rescaled(camera.up)));
   const glm::dvec3 up = glm::cross(side, forward);
   glm::dmat4 m(1.0);  // rows: side, up, -forward
   for (int i = 0; i < 3; ++i) {

@@ -162,6 +162,15 @@ struct Scene {
 // (each step post-multiplies, as glTranslate/glRotate/glScale/glMultMatrix do).
 glm::dmat4 model_matrix(const std::vector<TransformStep>& steps);
 
+// v / max |v_i|: the same direction, of a length (1 to sqrt 3) whose square
+// neither overflows nor underflows, for vectors of any magnitude; zero (and
+// a non-finite vector) as it is.
+glm::dvec3 rescaled(const glm::dvec3& v);
+// v / |v| for any magnitude (1e300 as well as 1e-300); zero stays zero.
+glm::dvec3 normalized(const glm::dvec3& v);
+// |v| without overflow or underflow in the squares.
+double length_of(const glm::dvec3& v);
+
 // gluLookAt, gluPerspective / glOrtho, in double precision.
 glm::dmat4 view_matrix(const Camera& camera);
 glm::dmat4 projection_matrix(const Camera& camera, int width, int height);

@@ -137,14 +137,6 @@ std::optional<SceneHit> intersect_object(const PreparedObject& object, const Ray
   return out;
 }
 
-// v / max |v_i|: the same direction, of a length (1 to sqrt 3) whose square
-// neither overflows nor underflows, for normals of any magnitude (a mesh's
-// normals are the user's; light_point() normalizes by the length).
-glm::dvec3 rescaled(const glm::dvec3& v) {
-  const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
-  return largest > 0 && std::isfinite(largest) ? v / largest : v;
-}
-
 // One sub-sample's colour: the nearest hit lit, or the background.
 glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
   std::optional<SceneHit> nearest;

@@ -3,6 +3,8 @@
 // invalid UTF-8, malformed text).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "api_test_helpers.h"
 
 namespace glint {
@@ -402,6 +404,31 @@ TEST(ParseErrors, LongAndDeepValuesAreEchoedBounded) {
   ASSERT_EQ(result.problems.size(), 1u);
   EXPECT_EQ(result.problems[0].code, "wrong_type");
   EXPECT_LT(result.problems[0].message.size(), 200u);
+}
+
+// Found by tests/renderer/render_fuzz_test.cpp: an EXR writes the background
+// unclamped as 32-bit floats, so 1e300 would be infinite there; a PNG clamps it.
+TEST(ParseErrors, ExrBackgroundBeyondFloatRangeIsOutOfRange) {
+  const ParseResult r = parse_scene_text(R"({"format": "exr", "background": [0.1, 0.2, -1e300]})");
+  ASSERT_EQ(r.problems.size(), 1u);
+  EXPECT_EQ(r.problems[0].pointer, "/background");
+  EXPECT_EQ(r.problems[0].code, "out_of_range");
+  EXPECT_NE(r.problems[0].message.find("-1e+300"), std::string::npos) << r.problems[0].message;
+  EXPECT_TRUE(parse_scene_text(R"({"format": "exr", "background": [0.1, 0.2, -3e38]})").ok());
+  EXPECT_TRUE(parse_scene_text(R"({"format": "png", "background": 1e300})").ok());
+}
+
+// An eye at 1e300 is far, not degenerate: the parallel test and the view
+// matrix take their lengths rescaled (|f|^2 overflowed, and "up parallel to
+// the view" was reported for [0, 1, 0] against [0, 0, -1e300]).
+TEST(ParseErrors, AFarEyeIsNotADegenerateView) {
+  const ParseResult r = parse_scene_text(R"({"camera": {"eye": [0, 0, 1e300]}})");
+  ASSERT_TRUE(r.ok()) << to_string(r.problems.front());
+  const glm::dmat4 view = view_matrix(r.scene->camera);
+  for (int c = 0; c < 4; ++c)
+    for (int k = 0; k < 4; ++k) EXPECT_TRUE(std::isfinite(view[c][k])) << c << k;
+  EXPECT_EQ(glm::dvec3(view[2]), glm::dvec3(0, 0, 1));  // looking down -z, as from (0, 0, 5)
+  EXPECT_FALSE(parse_scene_text(R"({"camera": {"eye": [0, 1e300, 0]}})").ok());  // up parallel: still said
 }
 
 TEST(ParseErrors, ToStringNamesPointerCodeAndMessage) {

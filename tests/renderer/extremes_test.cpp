@@ -192,6 +192,27 @@ std::vector<Case> cases() {
          return sphere_under({l});
        },
        1, "a point at ~1e30, finite in float; |to_light|^2 is not (fixed)", 200},
+      {"point_at_1e300",
+       [] {
+         // A point light at (1, 2, 3) x 1e300 with no attenuation: the
+         // directional baseline again. |to_light|^2 overflows double
+         // (fixed: the length is taken rescaled), and 0 x inf in the
+         // attenuation is GL's 0 (§2.1.1), not NaN (fixed).
+         return sphere_under({white_point({1e300, 2e300, 3e300})});
+       },
+       1,
+       "like the directional light (found by tests/renderer/render_fuzz_test.cpp); "
+       "GL draws a light beyond 1e30 at 1e30 in its direction, float's range",
+       200},
+      {"point_beyond_double_w_1e-300",
+       [] {
+         // (1, 2, 3) x 1e10 / 1e-300 is beyond double: eye_lights puts it at
+         // 1e300 in its direction, GL at 1e30; still the directional light.
+         Light l = white_point({1e10, 2e10, 3e10});
+         l.position.w = 1e-300;
+         return sphere_under({l});
+       },
+       1, "like the directional light: the position overflows double (fixed)", 200},
       {"mesh_zero_normals", [] { return dome_under_light(dome_mesh(24, 0)); }, 0,
        "a zero normal lights nothing but ambient, in both", 200},
       {"mesh_huge_normals_1e30", [] { return dome_under_light(dome_mesh(24, 1e30)); }, 1,
