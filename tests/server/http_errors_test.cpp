@@ -8,8 +8,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "http_expect.h"
+#include "tests/api/mutations.h"
 #include "server_process.h"
 
 namespace glint::test {
@@ -317,6 +319,48 @@ TEST_F(HttpErrors, MetricsCountRequestsByRouteAndStatus) {
                            "glint_render_queue_depth", "glint_cache_hits_total", "glint_cache_misses_total",
                            "glint_renders_in_flight", "glint_worker_restarts_total", "glint_http_requests_in_flight"})
     EXPECT_NE(res->body.find(name), std::string::npos) << name;
+}
+
+// Mutated scenes (tests/api/mutations.h) over HTTP, through the validator
+// and the workers, a fifth of them also broken as bytes: every answer is an
+// image or a problem (400, 413, 422),
+// never a 5xx, and the server keeps serving. Small limits keep renders short.
+TEST(HttpFuzz, MutatedScenesGetAnImageOrAProblemNever5xx) {
+  ServerProcess server({"--workers", "2", "--max-pixels", "65536", "--max-triangles", "200000"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  auto client = server.client();
+  const std::vector<nlohmann::json> bases = mutation_bases();
+  std::map<int, int> statuses;
+  for (std::uint32_t seed = 1; seed <= 300; ++seed) {
+    Mutator mutator(seed);
+    nlohmann::json base = bases[seed % bases.size()];
+    base["width"] = base["height"] = 48;  // within the limit unless a mutation says otherwise
+    std::string body = mutator.mutate(base, mutator.integer(1, 3)).dump();
+    if (seed % 5 == 0)  // and bytes: cut short, or a stray byte (invalid UTF-8 or a brace)
+      body = seed % 10 ? body.substr(0, static_cast<std::size_t>(mutator.integer(0, static_cast<int>(body.size()) - 1)))
+                       : body.insert(static_cast<std::size_t>(mutator.integer(0, static_cast<int>(body.size()))),
+                                     1, seed % 20 ? '\xff' : '{');
+    auto res = client.Post("/v1/render", body, "application/json");
+    ASSERT_TRUE(res) << "seed " << seed << ": no answer: " << httplib::to_string(res.error());
+    ++statuses[res->status];
+    if (res->status == 200) {
+      EXPECT_TRUE(res->get_header_value("Content-Type").rfind("image/", 0) == 0) << "seed " << seed;
+    } else {
+      EXPECT_TRUE(res->status == 400 || res->status == 413 || res->status == 422)
+          << "seed " << seed << ": " << res->status << " " << res->body.substr(0, 300) << "\nfor " << body.substr(0, 300);
+      EXPECT_EQ(res->get_header_value("Content-Type"), "application/problem+json") << "seed " << seed;
+    }
+  }
+  std::string summary;
+  for (const auto& [status, count] : statuses) summary += " " + std::to_string(status) + ": " + std::to_string(count);
+  std::printf("[ fuzz     ] 300 mutated scenes over HTTP:%s\n", summary.c_str());
+  EXPECT_GT(statuses[200], 50);  // images were made, not only problems (measured: 112, 53 and 135)
+  EXPECT_GT(statuses[422], 100);
+  EXPECT_GT(statuses[400], 30);  // the cut and broken bodies
+  auto health = client.Get("/healthz");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+  EXPECT_EQ(metrics_value(client, "glint_worker_restarts_total").value_or(-1), 0);  // no worker died
 }
 
 TEST_F(HttpErrors, KeepAliveServesManyRequestsOnOneConnection) {
