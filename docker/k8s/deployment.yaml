@@ -64,8 +64,9 @@ spec:
             limits:
               cpu: "2"
               memory: 2Gi
-          # Ready: every render worker is up (503 until then, and while the
-          # queue drains at shutdown). Alive: the HTTP server answers.
+          # Ready: every render worker is up (503 until then; at SIGTERM the
+          # listener closes, so the probe is refused while requests drain).
+          # Alive: the HTTP server answers.
           startupProbe:
             httpGet: {path: /healthz, port: http}
             periodSeconds: 2

@@ -38,7 +38,7 @@ double mean_error(const Image& a, const Image& b) {
 // The default target is a mean of 1 level over the square. The image's mean
 // error adds what the estimate leaves out (the square's own edges at one
 // sample, the reference's supersampling), so the bound is 1.5 levels; measured
-// 0.93 (smooth, 64 x 64) and 0.91 (flat, 128 x 128). Without the shading
+// 0.962 (smooth, 64 x 64) and 0.944 (flat, 128 x 128). Without the shading
 // criterion auto gave this square 1 x 1: about 24 levels (asserted too, so the
 // scene keeps testing what it should).
 TEST(DetailShading, AutoMeetsTheShadingTargetAgainstTheReference) {

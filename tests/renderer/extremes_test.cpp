@@ -24,6 +24,12 @@
 //     overflowed to Inf, to_light / Inf = 0 and the light lit nothing.
 //     light_point() now takes d from safe_length().
 //       w_1e-30:                 244.8 / 84.64  ->  0.174 / 0.0162 (as w = 0)
+//   - a point light at (1, 2, 3) x 1e300 (found by render_fuzz_test.cpp):
+//     NaN in the reference (|to_light|^2 overflowed double; 0 x inf in the
+//     attenuation) and 211.8 / 91.20 levels off in GL (the position was Inf
+//     as a float). Now lengths in double are taken rescaled (api/scene.h),
+//     a zero attenuation coefficient adds nothing (GL's 0 x inf = 0), and GL
+//     draws a light beyond 1e30 at 1e30 in its direction: 0.174 / 0.0162.
 // Every other row agreed before and after (max <= 0.2 levels but 4096 x 1).
 #include <gtest/gtest.h>
 
