@@ -60,11 +60,7 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
       const glm::dvec3 to_light = light.position - position;
       const double d = length_of(to_light);  // a light at 1e300 too
       light_dir = d > 0 ? to_light / d : n;  // a light on the surface: see lighting.glsl
-      // GL's 0 x inf = 0 (§2.1.1): a zero coefficient adds nothing, however far.
-      double denominator = light.attenuation.x;
-      if (light.attenuation.y != 0) denominator += light.attenuation.y * d;
-      if (light.attenuation.z != 0) denominator += light.attenuation.z * d * d;
-      factor = 1 / denominator;
+      factor = 1 / attenuation_denominator(light.attenuation, d);
     }
     if (light.spot) {
       const double c = glm::dot(-light_dir, light.spot_direction);
@@ -92,6 +88,11 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
   out.primary = glm::dvec4(clamp01(primary), std::clamp(material.diffuse.a, 0.0, 1.0));
   out.secondary = clamp01(secondary);
   return out;
+}
+
+double attenuation_denominator(const glm::dvec3& k, double d) {
+  if (k.z != 0) return k.x + (k.y + k.z * d) * d;
+  return k.y != 0 ? k.x + k.y * d : k.x;
 }
 
 bool seen_from_back(const Camera& camera, const glm::dvec3& facing_normal_eye,

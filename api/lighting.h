@@ -37,6 +37,10 @@ struct LitColor {
   glm::dvec4 sum() const;   // the colour sum (§3.9), clamped
 };
 
+// k0 + k1 d + k2 d^2, as (k1 + k2 d) d like lighting.glsl, with GL's
+// 0 x inf = 0 (§2.1.1): a zero coefficient adds nothing, however far.
+double attenuation_denominator(const glm::dvec3& k, double d);
+
 // Whether a surface is seen from its back at an eye-space point: its
 // eye-space normal, turned by the modelling's handedness as window-space
 // winding is (§2.14.1 eq. 2.6), points away from the viewer -- from the point

@@ -27,9 +27,19 @@ glm::dmat4 scale_matrix(const std::array<double, 16>& v) {
   return m;
 }
 
+// Where a vector's squares neither overflow nor underflow (1e-150 < |v| < 1e150).
+bool squares_safe(const glm::dvec3& v) {
+  const double length = glm::length(v);
+  return length > 1e-150 && length < 1e150;
+}
+
+// glm::normalize as before where its squares are safe (the same bits), the
+// rescaled form beyond (an axis or a view of 1e300 or 1e-300).
+glm::dvec3 normalize_any(const glm::dvec3& v) { return squares_safe(v) ? glm::normalize(v) : normalized(v); }
+
 // glRotate (GL 2.1 spec §2.11.2): the axis is normalized first, as GL does.
 glm::dmat4 rotate_matrix(const std::array<double, 16>& v) {
-  const glm::dvec3 axis = glm::normalize(glm::dvec3(v[1], v[2], v[3]));
+  const glm::dvec3 axis = normalize_any(glm::dvec3(v[1], v[2], v[3]));
   const double c = std::cos(radians(v[0]));
   const double s = std::sin(radians(v[0]));
   const double x = axis.x, y = axis.y, z = axis.z;
@@ -92,8 +102,6 @@ glm::dmat4 model_matrix(const std::vector<TransformStep>& steps) {
   return m;
 }
 
-// gluLookAt as GLU 9.0's libutil/project.c computes it: side = f × up and
-// up' = side × f, with only f and side normalized.
 glm::dvec3 rescaled(const glm::dvec3& v) {
   const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   return largest > 0 && std::isfinite(largest) ? v / largest : v;
@@ -107,20 +115,25 @@ double length_of(const glm::dvec3& v) {
 }
 
 glm::dvec3 normalized(const glm::dvec3& v) {
-  const double length = length_of(v);
-  return length > 0 ? v / length : glm::dvec3(0);
+  const double plain = glm::length(v);
+  if (plain > 1e-150 && plain < 1e150) return v / plain;
+  const glm::dvec3 r = rescaled(v);  // |r| in [1, sqrt 3] unless v is zero or not finite
+  const double length = glm::length(r);
+  return length > 0 && std::isfinite(length) ? r / length : glm::dvec3(0);
 }
 
+// gluLookAt as GLU 9.0's libutil/project.c computes it: side = f × up and
+// up' = side × f, with only f and side normalized. An eye at 1e300 is still
+// a direction (the validator accepts any finite number): rescaled there.
 glm::dmat4 view_matrix(const Camera& camera) {
-  // Robust forms: an eye at 1e300 is still a direction (the validator
-  // accepts any finite number).
-  const glm::dvec3 forward = normalized(camera.center - camera.eye);
-  const glm::dvec3 side = normalized(glm::cross(forward, rescaled(camera.up)));
-  const glm::dvec3 up = glm::cross(side, forward);
+  const glm::dvec3 forward = normalize_any(camera.center - camera.eye);
+  const glm::dvec3 up = squares_safe(camera.up) ? camera.up : rescaled(camera.up);
+  const glm::dvec3 side = normalize_any(glm::cross(forward, up));
+  const glm::dvec3 true_up = glm::cross(side, forward);
   glm::dmat4 m(1.0);  // rows: side, up, -forward
   for (int i = 0; i < 3; ++i) {
     m[i][0] = side[i];
-    m[i][1] = up[i];
+    m[i][1] = true_up[i];
     m[i][2] = -forward[i];
   }
   glm::dmat4 translate(1.0);

@@ -77,21 +77,23 @@ struct LightUniforms {
 };
 
 // A float holds up to 3.4e38, and the shader's lengths need room above the
-// light's distance: a light farther than 1e30 is drawn at 1e30 in its direction. From a scene
-// of ordinary size its directions are then the true ones to 1e-30, and an
-// attenuated light that far adds 0 to float's precision either way (unless
-// its colour exceeds ~1e22); unattenuated, it is exact.
-glm::dvec3 drawable_position(const glm::dvec3& position) {
-  constexpr double kFarthest = 1e30;
-  const double distance = length_of(position);
-  return distance > kFarthest ? position * (kFarthest / distance) : position;
-}
+// light's distance: a light farther than 1e30 is drawn at 1e30 in its
+// direction, with its attenuation worked out in double at its true distance
+// (over a scene of ordinary size it varies by 1e-30 of itself). Its
+// directions are then the true ones to 1e-30.
+constexpr double kFarthestLight = 1e30;
 
 LightUniforms light_uniforms(const std::vector<EyeLight>& lights) {
   LightUniforms u;
   for (const EyeLight& light : lights) {
-    u.position.emplace_back(light.positional ? drawable_position(light.position) : light.direction);
-    u.attenuation.emplace_back(light.attenuation);
+    glm::dvec3 position = light.positional ? light.position : light.direction;
+    glm::dvec3 attenuation = light.attenuation;
+    if (const double distance = length_of(position); light.positional && distance > kFarthestLight) {
+      position *= kFarthestLight / distance;
+      attenuation = {attenuation_denominator(light.attenuation, distance), 0, 0};
+    }
+    u.position.emplace_back(position);
+    u.attenuation.emplace_back(attenuation);
     u.spot_direction.emplace_back(light.spot_direction);
     const glm::dvec3 half = light.direction + glm::dvec3(0, 0, 1);  // infinite viewer
     const double len = glm::length(half);

@@ -67,7 +67,7 @@ TEST(ParseFuzz, MutatedDocumentsGetNamedProblemsOrRoundTrip) {
   }
   std::printf("[ fuzz     ] 6000 mutated documents: %d accepted, %d rejected with %d problems\n",
               accepted, rejected, problems);
-  // Both outcomes exercised (measured: 2017 accepted, 3983 rejected).
+  // Both outcomes exercised (measured: 2022 accepted, 3978 rejected).
   EXPECT_GT(accepted, 1000);
   EXPECT_GT(rejected, 3000);
 }

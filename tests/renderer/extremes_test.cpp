@@ -210,6 +210,14 @@ std::vector<Case> cases() {
        "like the directional light (found by tests/renderer/render_fuzz_test.cpp); "
        "GL draws a light beyond 1e30 at 1e30 in its direction, float's range",
        200},
+      {"point_at_1e300_linear_1e-300",
+       [] {
+         // Attenuated at its true distance, |(1, 2, 3)| x 1e300: a factor of
+         // 1 / (1 + 3.74) = 0.21. GL works it out in double when it moves the
+         // light to 1e30 (at 1e30 it would be 1 / (1 + 3.7e-270) = 1).
+         return sphere_under({attenuated(white_point({1e300, 2e300, 3e300}), 1, 1e-300, 0)});
+       },
+       1, "the directional light at 0.21 of its strength", 200},
       {"point_beyond_double_w_1e-300",
        [] {
          // (1, 2, 3) x 1e10 / 1e-300 is beyond double: eye_lights puts it at

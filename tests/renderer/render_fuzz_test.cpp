@@ -35,12 +35,13 @@ TEST(RenderFuzz, WhatValidatesRendersFiniteAndTheSameTwice) {
     test::Mutator mutator(seed);
     nlohmann::json base = bases[seed % bases.size()];
     base["width"] = base["height"] = 48;  // within the limit unless a mutation says otherwise
-    const nlohmann::json document = mutator.mutate(base, mutator.integer(1, 3));
+    nlohmann::json document = mutator.mutate(base, mutator.integer(1, 3));
+    if (document.is_object()) document["format"] = "exr";  // validated for the EXR drawn below
     const ParseResult parsed = parse_scene(document, limits);
     if (!parsed.ok()) continue;
     SCOPED_TRACE("seed " + std::to_string(seed) + ": " + document.dump().substr(0, 400));
     ++rendered;
-    Scene scene = *parsed.scene;
+    Scene scene = *parsed.scene;  // EXR, and PNG for the bytes
     scene.format = ImageFormat::png;
     const std::vector<std::uint8_t> first = encode_image(test::shared_renderer().render(scene));
     EXPECT_EQ(encode_image(test::shared_renderer().render(scene)), first);
@@ -54,7 +55,7 @@ TEST(RenderFuzz, WhatValidatesRendersFiniteAndTheSameTwice) {
     if (HasFailure()) return;  // one seed's report is enough
   }
   std::printf("[ fuzz     ] %d mutated scenes, %d accepted and rendered by both\n", kSeeds, rendered);
-  EXPECT_GT(rendered, 900);  // the test tests something (measured: 1213 of 3000)
+  EXPECT_GT(rendered, 900);  // the test tests something (measured: 1219 of 3000)
 }
 
 }  // namespace
