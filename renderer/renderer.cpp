@@ -45,6 +45,11 @@ struct MaterialUniforms {
   float alpha[2], shininess[2];
 };
 
+// A product as a float the shader can sum and scale without reaching Inf
+// (Inf x 0 is NaN, and GLSL leaves clamp(NaN) undefined): within +-1e30,
+// which saturates a colour as surely as anything larger.
+glm::vec3 drawable(const glm::dvec3& product) { return glm::clamp(product, -1e30, 1e30); }
+
 // `slots`: the program's light slots (the light count, or 8 for an uber program).
 MaterialUniforms material_uniforms(const Scene& scene, const std::vector<EyeLight>& lights,
                                    const Object& object, int slots) {
@@ -59,11 +64,12 @@ MaterialUniforms material_uniforms(const Scene& scene, const std::vector<EyeLigh
     for (std::size_t i = 0; i < lights.size(); ++i) {
       const EyeLight& light = lights[i];
       const std::size_t slot = static_cast<std::size_t>(side * slots) + i;
-      u.ambient[slot] = glm::dvec3(m.ambient) * glm::dvec3(light.ambient);
-      u.diffuse[slot] = glm::dvec3(m.diffuse) * glm::dvec3(light.diffuse);
-      u.specular[slot] = glm::dvec3(m.specular) * glm::dvec3(light.specular);
+      u.ambient[slot] = drawable(glm::dvec3(m.ambient) * glm::dvec3(light.ambient));
+      u.diffuse[slot] = drawable(glm::dvec3(m.diffuse) * glm::dvec3(light.diffuse));
+      u.specular[slot] = drawable(glm::dvec3(m.specular) * glm::dvec3(light.specular));
     }
-    u.scene_color[side] = glm::dvec3(m.emission) + glm::dvec3(m.ambient) * glm::dvec3(scene.light_model.ambient);
+    u.scene_color[side] =
+        drawable(glm::dvec3(m.emission) + glm::dvec3(m.ambient) * glm::dvec3(scene.light_model.ambient));
     u.alpha[side] = static_cast<float>(m.diffuse.a);
     u.shininess[side] = static_cast<float>(m.shininess);
   }
