@@ -27,11 +27,10 @@ glm::dmat4 scale_matrix(const std::array<double, 16>& v) {
   return m;
 }
 
-// Where a vector's squares neither overflow nor underflow (1e-150 < |v| < 1e150).
-bool squares_safe(const glm::dvec3& v) {
-  const double length = glm::length(v);
-  return length > 1e-150 && length < 1e150;
-}
+// A length whose squares neither overflowed nor underflowed: glm::length is
+// then exact enough, and the plain forms keep their bits.
+bool plain_length_safe(double length) { return length > 1e-150 && length < 1e150; }
+bool squares_safe(const glm::dvec3& v) { return plain_length_safe(glm::length(v)); }
 
 // glm::normalize as before where its squares are safe (the same bits), the
 // rescaled form beyond (an axis or a view of 1e300 or 1e-300).
@@ -109,14 +108,14 @@ glm::dvec3 rescaled(const glm::dvec3& v) {
 
 double length_of(const glm::dvec3& v) {
   const double plain = glm::length(v);
-  if (plain > 1e-150 && plain < 1e150) return plain;  // the squares neither overflowed nor underflowed
+  if (plain_length_safe(plain)) return plain;
   const double largest = std::max({std::abs(v.x), std::abs(v.y), std::abs(v.z)});
   return largest > 0 && std::isfinite(largest) ? largest * glm::length(v / largest) : plain;
 }
 
 glm::dvec3 normalized(const glm::dvec3& v) {
   const double plain = glm::length(v);
-  if (plain > 1e-150 && plain < 1e150) return v / plain;
+  if (plain_length_safe(plain)) return v / plain;
   const glm::dvec3 r = rescaled(v);  // |r| in [1, sqrt 3] unless v is zero or not finite
   const double length = glm::length(r);
   return length > 0 && std::isfinite(length) ? r / length : glm::dvec3(0);

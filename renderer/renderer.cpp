@@ -101,9 +101,7 @@ LightUniforms light_uniforms(const std::vector<EyeLight>& lights) {
     u.position.emplace_back(position);
     u.attenuation.emplace_back(attenuation);
     u.spot_direction.emplace_back(light.spot_direction);
-    const glm::dvec3 half = light.direction + glm::dvec3(0, 0, 1);  // infinite viewer
-    const double len = glm::length(half);
-    u.half_vector.emplace_back(len > 0 ? half / len : glm::dvec3(0));
+    u.half_vector.emplace_back(normalized(light.direction + glm::dvec3(0, 0, 1)));  // infinite viewer
     u.spot_cos_cutoff.push_back(static_cast<float>(light.spot_cos_cutoff));
     u.spot_exponent.push_back(static_cast<float>(light.spot_exponent));
   }

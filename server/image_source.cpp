@@ -68,11 +68,12 @@ void RenderFlights::land(const std::string& key, const std::shared_ptr<std::prom
 SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, ImageFormat format,
                         Clock::time_point deadline) {
   SceneImage result;
-  if (std::shared_ptr<const CachedImage> cached = service.cache.find(etag)) {
-    result.image = std::move(cached);
-    result.source = ImageSourceKind::cache;
-    return result;
-  }
+  const auto cached = [&](bool counted) {
+    result.image = service.cache.find(etag, counted);
+    if (result.image) result.source = ImageSourceKind::cache;
+    return result.image != nullptr;
+  };
+  if (cached(true)) return result;
   std::shared_ptr<std::promise<SceneImage>> lead;
   std::shared_future<SceneImage> flight = service.flights.join(etag, lead);
   if (!lead) {
@@ -93,9 +94,7 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
   // A flight may have landed between the lookup above and join(): it cached
   // its image before it left, so look again before rendering it twice (the
   // request stays counted as the miss it first was).
-  if (std::shared_ptr<const CachedImage> cached = service.cache.find(etag, /*counted=*/false)) {
-    result.image = std::move(cached);
-    result.source = ImageSourceKind::cache;
+  if (cached(false)) {
     service.flights.land(etag, lead, result);
     return result;
   }

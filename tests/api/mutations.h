@@ -99,4 +99,13 @@ class Mutator {
   std::mt19937 rng_;
 };
 
+// The seed's base at 48 x 48 (small, for renders; a mutation may change it)
+// with one to three mutations: what the render and HTTP fuzz tests draw.
+inline nlohmann::json small_mutated_scene(const std::vector<nlohmann::json>& bases, std::uint32_t seed,
+                                          Mutator& mutator) {
+  nlohmann::json base = bases[seed % bases.size()];
+  base["width"] = base["height"] = 48;
+  return mutator.mutate(std::move(base), mutator.integer(1, 3));
+}
+
 }  // namespace glint::test

@@ -79,6 +79,13 @@ Scene sphere_under(std::vector<Light> lights, Material m = plain(),
 
 Light white_point(glm::dvec3 at) { return point(at, gray(1), gray(1)); }
 
+// The sphere under a white light at homogeneous (xyz, w): the far-light rows.
+Scene sphere_under_homogeneous(glm::dvec3 xyz, double w) {
+  Light l = white_point(xyz);
+  l.position.w = w;
+  return sphere_under({l});
+}
+
 // A 4 x 4 square seen from above-front, under one spotlight pointing down at it.
 Scene spot_on_square(double cutoff_deg, double exponent) {
   Scene s = phong_scene();
@@ -184,20 +191,8 @@ std::vector<Case> cases() {
        1, "d^2 = 1e12 is far from float's range; the direction is exact to 1e-7", 200},
       {"w_0_directional", [] { return sphere_under({directional({1, 2, 3}, gray(1), gray(1))}); },
        1, "the directional baseline for the tiny w rows", 200},
-      {"w_1e-8",
-       [] {
-         Light l = white_point({1, 2, 3});
-         l.position.w = 1e-8;
-         return sphere_under({l});
-       },
-       1, "a point at ~1e8: like the directional light", 200},
-      {"w_1e-30",
-       [] {
-         Light l = white_point({1, 2, 3});
-         l.position.w = 1e-30;
-         return sphere_under({l});
-       },
-       1, "a point at ~1e30, finite in float; |to_light|^2 is not (fixed)", 200},
+      {"w_1e-8", [] { return sphere_under_homogeneous({1, 2, 3}, 1e-8); }, 1, "a point at ~1e8: like the directional light", 200},
+      {"w_1e-30", [] { return sphere_under_homogeneous({1, 2, 3}, 1e-30); }, 1, "a point at ~1e30, finite in float; |to_light|^2 is not (fixed)", 200},
       {"point_at_1e300",
        [] {
          // A point light at (1, 2, 3) x 1e300 with no attenuation: the
@@ -222,9 +217,7 @@ std::vector<Case> cases() {
        [] {
          // (1, 2, 3) x 1e10 / 1e-300 is beyond double: eye_lights puts it at
          // 1e300 in its direction, GL at 1e30; still the directional light.
-         Light l = white_point({1e10, 2e10, 3e10});
-         l.position.w = 1e-300;
-         return sphere_under({l});
+         return sphere_under_homogeneous({1e10, 2e10, 3e10}, 1e-300);
        },
        1, "like the directional light: the position overflows double (fixed)", 200},
       {"mesh_zero_normals", [] { return dome_under_light(dome_mesh(24, 0)); }, 0,

@@ -33,9 +33,7 @@ TEST(RenderFuzz, WhatValidatesRendersFiniteAndTheSameTwice) {
   int rendered = 0;
   for (std::uint32_t seed = 1; seed <= kSeeds; ++seed) {
     test::Mutator mutator(seed);
-    nlohmann::json base = bases[seed % bases.size()];
-    base["width"] = base["height"] = 48;  // within the limit unless a mutation says otherwise
-    nlohmann::json document = mutator.mutate(base, mutator.integer(1, 3));
+    nlohmann::json document = test::small_mutated_scene(bases, seed, mutator);
     if (document.is_object()) document["format"] = "exr";  // validated for the EXR drawn below
     const ParseResult parsed = parse_scene(document, limits);
     if (!parsed.ok()) continue;

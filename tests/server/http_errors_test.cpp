@@ -280,16 +280,15 @@ TEST_F(HttpErrors, StaticFilesStayInsideTheWebRoot) {
 TEST_F(HttpErrors, AccessLogHasOneJsonLinePerRequest) {
   auto client = server_->client();
   ASSERT_TRUE(client.Get("/healthz", {{"X-Request-Id", "log-line-probe"}}));
-  // The line is written after the response: wait (up to 5 s) until it is there.
+  // The line is written after the response: wait (up to 5 s) until it is there, whole.
   std::string log;
-  const auto logged = [&] {
-    const std::size_t at = log.find("log-line-probe");
-    return at != std::string::npos && log.find('\n', at) != std::string::npos;  // the whole line
-  };
-  for (int tries = 0; tries < 500 && !logged(); ++tries) {
-    if (tries) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    log = server_->stderr_text();
-  }
+  EXPECT_TRUE(eventually(
+      [&] {
+        log = server_->stderr_text();
+        const std::size_t at = log.find("log-line-probe");
+        return at != std::string::npos && log.find('\n', at) != std::string::npos;
+      },
+      std::chrono::seconds(5)));
   std::istringstream lines(log);
   int found = 0;
   for (std::string line; std::getline(lines, line);) {
@@ -333,9 +332,7 @@ TEST(HttpFuzz, MutatedScenesGetAnImageOrAProblemNever5xx) {
   std::map<int, int> statuses;
   for (std::uint32_t seed = 1; seed <= 300; ++seed) {
     Mutator mutator(seed);
-    nlohmann::json base = bases[seed % bases.size()];
-    base["width"] = base["height"] = 48;  // within the limit unless a mutation says otherwise
-    std::string body = mutator.mutate(base, mutator.integer(1, 3)).dump();
+    std::string body = small_mutated_scene(bases, seed, mutator).dump();
     if (seed % 5 == 0)  // and bytes: cut short, or a stray byte (invalid UTF-8 or a brace)
       body = seed % 10 ? body.substr(0, static_cast<std::size_t>(mutator.integer(0, static_cast<int>(body.size()) - 1)))
                        : body.insert(static_cast<std::size_t>(mutator.integer(0, static_cast<int>(body.size()))),

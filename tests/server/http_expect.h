@@ -1,9 +1,12 @@
-// Checks shared by the HTTP tests: a problem+json answer field by field, a
-// PNG's signature, and the Server-Timing header parsed.
+// Checks shared by the HTTP tests: a problem+json answer field by field,
+// polling until something holds, a PNG's signature, and the Server-Timing
+// header parsed.
 #pragma once
 
+#include <chrono>
 #include <map>
 #include <string>
+#include <thread>
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -31,6 +34,17 @@ inline nlohmann::json expect_problem(const httplib::Result& res, int status, con
   EXPECT_TRUE(body.contains("errors") && body["errors"].is_array());
   EXPECT_EQ(body.value("requestId", ""), res->get_header_value("X-Request-Id"));
   return body;
+}
+
+// Polls until the predicate holds or the time is up (true only if it held).
+template <class Predicate>
+bool eventually(Predicate predicate, std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
+  const auto until = std::chrono::steady_clock::now() + timeout;
+  while (std::chrono::steady_clock::now() < until) {
+    if (predicate()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return predicate();
 }
 
 // The PNG signature (RFC 2083, 3.1) at the start of the bytes.

@@ -282,11 +282,10 @@ TEST_F(HttpRender, IdenticalConcurrentMissesAreOneRender) {
         "background": 0.125, "objects": [{"shape": "torus"}]})");
     EXPECT_TRUE(res && res->status == 200);
   });
-  bool busy = false;  // the worker has taken the blocker (up to 30 s)
-  for (int tries = 0; tries < 3000 && !busy; ++tries) {
-    busy = metrics_value(probe, "glint_renders_in_flight").value_or(0) >= 1;
-    if (!busy) std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
+  // The worker has taken the blocker (up to 30 s).
+  const bool busy = eventually(
+      [&] { return metrics_value(probe, "glint_renders_in_flight").value_or(0) >= 1; }, std::chrono::seconds(30));
+  if (!busy) blocker.join();
   ASSERT_TRUE(busy) << uncached.stderr_text();
 
   const std::string scene = R"({"width": 64, "height": 64, "renderer": "reference",

@@ -38,17 +38,6 @@ nlohmann::json info(const ServerProcess& server) {
   return res ? nlohmann::json::parse(res->body) : nlohmann::json();
 }
 
-// Polls until the predicate holds or the time is up.
-template <class Predicate>
-bool eventually(Predicate predicate, std::chrono::milliseconds timeout = 60s) {
-  auto until = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < until) {
-    if (predicate()) return true;
-    std::this_thread::sleep_for(20ms);
-  }
-  return false;
-}
-
 int only_worker_pid(const ServerProcess& server) {
   nlohmann::json workers = info(server)["server"]["workers"];
   return workers.size() == 1 && workers[0]["ready"].get<bool>() ? workers[0]["pid"].get<int>() : 0;
