@@ -1,0 +1,60 @@
+#!/usr/bin/env bash
+# Renders every kustomization under docker/k8s with `kubectl kustomize` (no
+# cluster needed) and checks what each overlay must produce. Exit 77 (CTest's
+# SKIP_RETURN_CODE) with the reason when kubectl is not installed: Debian 12
+# does not package it (it comes from Kubernetes' own apt repository).
+#
+#   tests/deploy/kustomize_test.sh            (KUBECTL picks the binary)
+set -uo pipefail
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
+kubectl=${KUBECTL:-kubectl}
+if ! command -v "$kubectl" >/dev/null 2>&1; then
+  echo "kustomize: SKIP: kubectl not found (not a Debian 12 package; install it from pkgs.k8s.io to run this test)"
+  exit 77
+fi
+
+failed=0 passed=0
+fail() { echo "kustomize: FAIL: $1"; failed=$((failed + 1)); }
+
+# every kustomization, found rather than listed, so a new overlay is covered
+mapfile -t dirs < <(cd "$root" && find docker/k8s -name kustomization.yaml -printf '%h\n' | sort)
+((${#dirs[@]} >= 3)) || fail "expected base and the cpu and gpu overlays, found: ${dirs[*]}"
+
+out=$(mktemp -d /tmp/glint-kustomize.XXXXXX)
+trap 'rm -rf "$out"' EXIT
+for d in "${dirs[@]}"; do
+  name=${d//\//_}
+  if ! "$kubectl" kustomize "$root/$d" >"$out/$name.yaml" 2>"$out/$name.err"; then
+    fail "$d: $(cat "$out/$name.err")"
+    continue
+  fi
+  # every overlay deploys the whole base: the five kinds, once each
+  for kind in Deployment Service HorizontalPodAutoscaler PodDisruptionBudget Ingress; do
+    n=$(grep -c "^kind: $kind\$" "$out/$name.yaml")
+    [[ $n == 1 ]] || fail "$d: $n x kind $kind, expected 1"
+  done
+  # the base's hardening survives every patch
+  grep -q 'readOnlyRootFilesystem: true' "$out/$name.yaml" || fail "$d: lost readOnlyRootFilesystem"
+  grep -q '/readyz' "$out/$name.yaml" || fail "$d: lost the readiness probe"
+  passed=$((passed + 1))
+done
+
+# what only the GPU overlay adds, and the CPU one must not
+gpu=$out/docker_k8s_overlays_gpu.yaml cpu=$out/docker_k8s_overlays_cpu.yaml
+if [[ -s $gpu ]]; then
+  grep -q 'nvidia.com/gpu: 1' "$gpu" || fail "gpu: no nvidia.com/gpu limit"
+  grep -q 'runtimeClassName: nvidia' "$gpu" || fail "gpu: no runtimeClassName"
+  grep -A1 'name: GLINT_EGL_PLATFORM' "$gpu" | grep -q 'value: device' || fail "gpu: GLINT_EGL_PLATFORM is not device"
+  grep -A1 'name: NVIDIA_DRIVER_CAPABILITIES' "$gpu" | grep -q 'graphics' || fail "gpu: no graphics capability"
+else
+  fail "docker/k8s/overlays/gpu did not render"
+fi
+if [[ -s $cpu ]]; then
+  grep -q 'nvidia' "$cpu" && fail "cpu: mentions nvidia"
+else
+  fail "docker/k8s/overlays/cpu did not render"
+fi
+
+echo "kustomize: ${#dirs[@]} kustomizations rendered, $passed passed, $failed failed"
+((failed == 0))
