@@ -11,7 +11,7 @@
 #include "api/schema.h"
 
 namespace glint {
-namespace detail {
+namespace parsing {
 
 nlohmann::json value_json(bool value) { return value; }
 nlohmann::json value_json(int value) { return value; }
@@ -32,7 +32,7 @@ nlohmann::json value_json(const std::vector<std::uint32_t>& values) {
   return nlohmann::json(values);
 }
 
-}  // namespace detail
+}  // namespace parsing
 
 namespace {
 
@@ -40,8 +40,8 @@ using nlohmann::json;
 
 // The shape's kind under "shape" and its kind's parameters beside it.
 void add_shape(json& out, const Shape& shape) {
-  out.update(detail::fields_json(shape_fields(shape.kind), shape));
-  out["shape"] = detail::value_json(shape.kind);
+  out.update(parsing::fields_json(shape_fields(shape.kind), shape));
+  out["shape"] = parsing::value_json(shape.kind);
   // A mesh without normals or indices has none in the model; [] would not
   // parse back (and does not mean "absent").
   if (shape.kind == ShapeKind::mesh && shape.normals.empty()) out.erase("normals");
@@ -51,12 +51,12 @@ void add_shape(json& out, const Shape& shape) {
 json step_json(const TransformStep& step) {
   const TransformStepSpec& spec = transform_step_specs()[static_cast<std::size_t>(step.kind)];
   json values = json::array();
-  for (int i = 0; i < spec.length; ++i) values.push_back(detail::value_json(step.values[i]));
+  for (int i = 0; i < spec.length; ++i) values.push_back(parsing::value_json(step.values[i]));
   return {{std::string(spec.name), values}};
 }
 
 json object_json(const Scene& scene, const Object& object) {
-  json out = detail::fields_json(object_fields(), object);
+  json out = parsing::fields_json(object_fields(), object);
   add_shape(out, object.shape);
   // Under detail "auto" what auto chooses is not part of the scene: left out,
   // so that the text parses back (an object's own auto may not give them) and
@@ -66,20 +66,20 @@ json object_json(const Scene& scene, const Object& object) {
       out.erase(std::string(name));
   out["transform"] = json::array();
   for (const TransformStep& step : object.transform) out["transform"].push_back(step_json(step));
-  out["material"] = detail::fields_json(material_fields(), object.material);
-  out["backMaterial"] = detail::fields_json(material_fields(), object.back_material);
+  out["material"] = parsing::fields_json(material_fields(), object.material);
+  out["backMaterial"] = parsing::fields_json(material_fields(), object.back_material);
   return out;
 }
 
 }  // namespace
 
 json canonical_json(const Scene& scene) {
-  json out = detail::fields_json(scene_fields(), scene);
-  out["camera"] = detail::fields_json(camera_fields(), scene.camera);
-  out["lightModel"] = detail::fields_json(light_model_fields(), scene.light_model);
+  json out = parsing::fields_json(scene_fields(), scene);
+  out["camera"] = parsing::fields_json(camera_fields(), scene.camera);
+  out["lightModel"] = parsing::fields_json(light_model_fields(), scene.light_model);
   out["lights"] = json::array();
   for (const Light& light : scene.lights)
-    out["lights"].push_back(detail::fields_json(light_fields(), light));
+    out["lights"].push_back(parsing::fields_json(light_fields(), light));
   out["materials"] = json::object();
   out["objects"] = json::array();
   for (const Object& object : scene.objects) out["objects"].push_back(object_json(scene, object));

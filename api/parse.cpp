@@ -13,7 +13,7 @@
 #include "api/parse_internal.h"
 
 namespace glint {
-namespace detail {
+namespace parsing {
 namespace {
 
 std::string vec_text(const glm::dvec3& v) { return value_json(v).dump(); }
@@ -244,7 +244,7 @@ ParseResult parse_document(const J& document, const Limits& limits) {
 }
 
 }  // namespace
-}  // namespace detail
+}  // namespace parsing
 
 Scene default_scene(const Limits& limits) {
   Scene scene;
@@ -253,11 +253,11 @@ Scene default_scene(const Limits& limits) {
 }
 
 ParseResult parse_scene(const nlohmann::json& document, const Limits& limits) {
-  return detail::parse_document(document, limits);
+  return parsing::parse_document(document, limits);
 }
 
 ParseResult parse_scene(const nlohmann::ordered_json& document, const Limits& limits) {
-  return detail::parse_document(document, limits);
+  return parsing::parse_document(document, limits);
 }
 
 std::string to_string(const Problem& problem) {

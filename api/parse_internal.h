@@ -17,7 +17,7 @@
 #include "api/parse.h"
 #include "api/schema.h"
 
-namespace glint::detail {
+namespace glint::parsing {
 
 // More than this many problems in one document end with one too_many_problems.
 inline constexpr std::size_t kMaxProblems = 100;
@@ -223,4 +223,4 @@ nlohmann::json fields_json(std::span<const Field<T>> fields, const T& object) {
   return out;
 }
 
-}  // namespace glint::detail
+}  // namespace glint::parsing

@@ -6,7 +6,7 @@
 #include "api/detail.h"
 #include "api/parse_internal.h"
 
-namespace glint::detail {
+namespace glint::parsing {
 namespace {
 
 std::string names_text(const std::map<std::string, Material>& materials) {
@@ -318,4 +318,4 @@ template std::vector<Object> read_objects(Context&, const std::string&, const nl
 template std::vector<Object> read_objects(Context&, const std::string&,
                                           const nlohmann::ordered_json&, const ObjectDefaults&);
 
-}  // namespace glint::detail
+}  // namespace glint::parsing

@@ -66,7 +66,7 @@ std::string detail_of(std::string what) {
     what.erase(0, bracket + 2);
   const std::size_t colon = what.find(": ");
   if (what.starts_with("parse error") && colon != std::string::npos) what.erase(0, colon + 2);
-  return detail::sanitize_utf8(what);
+  return parsing::sanitize_utf8(what);
 }
 
 ParseResult malformed(std::string_view text, const std::string& fallback_what) {

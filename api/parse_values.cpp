@@ -7,7 +7,7 @@
 
 #include "api/parse_internal.h"
 
-namespace glint::detail {
+namespace glint::parsing {
 namespace {
 
 constexpr std::size_t kMaxEchoChars = 60;   // of a value quoted back in a message
@@ -489,4 +489,4 @@ bool read_numbers(Context& ctx, const std::string& pointer, const J& value, std:
 GLINT_INSTANTIATE_READERS(nlohmann::json)
 GLINT_INSTANTIATE_READERS(nlohmann::ordered_json)
 
-}  // namespace glint::detail
+}  // namespace glint::parsing

@@ -89,7 +89,7 @@ json object_schema(std::span<const Field<T>> fields, const T& defaults, const Li
   json properties = json::object();
   for (const Field<T>& field : fields) {
     json schema = field.spec.custom ? custom(field.spec) : value_schema(field.spec, limits);
-    if (has_default(field.spec)) schema["default"] = detail::member_json(field, defaults);
+    if (has_default(field.spec)) schema["default"] = parsing::member_json(field, defaults);
     annotate(schema, field.spec);
     properties[std::string(field.spec.name)] = schema;
   }
@@ -128,7 +128,7 @@ json object_custom(const FieldSpec& spec) {
 // One closed branch per shape kind: the common fields, "shape" fixed to the
 // kind, and the kind's parameters.
 json object_schema_of(const ShapeSpec& spec, const Limits& limits, const json& common) {
-  const std::string name = detail::value_json(spec.kind).get<std::string>();
+  const std::string name = parsing::value_json(spec.kind).get<std::string>();
   json schema = common;
   const json parameters = object_schema<Shape>(shape_fields(spec.kind), default_shape(spec.kind),
                                                limits, color_only)["properties"];
@@ -187,10 +187,10 @@ class TableWriter {
       const FieldSpec& spec = field.spec;
       if (spec.custom && spec.type != ValueType::color && spec.name != "shape") continue;
       json row = row_for(prefix + std::string(spec.name), spec);
-      if (has_default(spec)) row["default"] = detail::member_json(field, defaults);
+      if (has_default(spec)) row["default"] = parsing::member_json(field, defaults);
       if (others != nullptr && has_default(spec) &&
-          detail::member_json(field, *others) != row["default"])
-        row["defaultOthers"] = detail::member_json(field, *others);
+          parsing::member_json(field, *others) != row["default"])
+        row["defaultOthers"] = parsing::member_json(field, *others);
       if (shape_type != nullptr) row["shapeType"] = shape_type;
       rows_.push_back(row);
     }
@@ -258,7 +258,7 @@ json parameter_table(const Limits& limits) {
     table.add<Material>(prefix, material_fields(), Material{});
   table.add<Object>("/objects/*/", object_fields(), Object{});
   for (const ShapeSpec& spec : shape_specs()) {
-    const std::string name = detail::value_json(spec.kind).get<std::string>();
+    const std::string name = parsing::value_json(spec.kind).get<std::string>();
     table.add<Shape>("/objects/*/", shape_fields(spec.kind), default_shape(spec.kind), nullptr,
                      name.c_str());
   }
