@@ -1,6 +1,7 @@
 // Golden images: every preset (tests/golden/presets/<name>.png) and every
-// shape in all three shade models (tests/golden/shapes/<shape>/scene.json +
-// expected.png), compared with OpenImageIO's ImageBufAlgo::compare.
+// case (tests/golden/cases/<case>/scene.json + expected.png; what each pins
+// is in tests/golden/README.md), compared with OpenImageIO's
+// ImageBufAlgo::compare.
 //
 // Tolerances (8-bit levels, per channel):
 //   - warn above 1 level: llvmpipe is deterministic for one Mesa/LLVM build
@@ -16,6 +17,7 @@
 //
 // Regenerate after an intended change (then look at every changed image):
 //   GLINT_UPDATE_GOLDENS=1 build/tests/renderer_tests --gtest_filter='Golden*'
+// (tests/golden/README.md: how to review the diff).
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imagebuf.h>
@@ -25,6 +27,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "api/parse.h"
@@ -146,11 +149,23 @@ std::vector<std::string> case_names() {
 
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenCase, ::testing::ValuesIn(case_names()), test_name);
 
+// Cases are named by what they pin (tests/golden/README.md), so coverage is
+// read from their scenes: every shape kind is drawn by some case in each of
+// the three shade models.
 TEST(GoldenSuite, CoversEveryPresetAndShape) {
   EXPECT_GE(preset_names().size(), 9u);
+  std::set<std::string> drawn;  // "sphere/phong"
+  for (const std::string& name : case_names()) {
+    std::ifstream in(kGoldenDir / "cases" / name / "scene.json");
+    const nlohmann::json scene = nlohmann::json::parse(in);
+    for (const nlohmann::json& object : scene.value("objects", nlohmann::json::array()))
+      drawn.insert(object.value("shape", "") + "/" +
+                   object.value("shadeModel", scene.value("shadeModel", "smooth")));
+  }
   for (const char* shape : {"sphere", "cube", "cone", "cylinder", "torus", "disk", "square", "teapot",
                             "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"})
-    EXPECT_TRUE(fs::exists(kGoldenDir / "cases" / (std::string("shape-") + shape) / "scene.json")) << shape;
+    for (const char* shade : {"flat", "smooth", "phong"})
+      EXPECT_TRUE(drawn.count(std::string(shape) + "/" + shade)) << shape << " in " << shade;
 }
 
 }  // namespace
