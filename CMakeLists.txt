@@ -16,9 +16,18 @@ pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)      # its CMake co
 pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
+find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 (renderer/sha256.h)
 
-# Warnings as errors on the project's own targets only.
-set(GLINT_WARNINGS -Wall -Wextra -Werror)
+# Warnings on the project's own targets; errors only where a developer or CI
+# asks (the dev preset, ./setup.sh test): a packager's build with another
+# compiler or optimizer never fails on a new warning.
+option(GLINT_WERROR "Treat warnings as errors on glint's own targets" OFF)
+set(GLINT_WARNINGS -Wall -Wextra)
+if(GLINT_WERROR)
+  list(APPEND GLINT_WARNINGS -Werror)
+endif()
+
+include(cmake/sanitizers.cmake)  # GLINT_SANITIZERS, GLINT_FUZZ
 
 include(cmake/embed.cmake)
 
@@ -38,6 +47,13 @@ endif()
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(tests/deploy)
+endif()
+
+# libFuzzer targets (GLINT_FUZZ, clang) or, in other test builds, their
+# corpus replayed as regression tests.
+if(GLINT_FUZZ OR BUILD_TESTING)
+  add_subdirectory(fuzz)
 endif()
 
 # The speed-accuracy sweep (README "The measured trade"): no extra dependency.
