@@ -2,6 +2,7 @@
 // value is sent), editable, loadable from a file, downloadable, and as a curl
 // command that renders the same image.
 import { h, button, uid } from './widgets.js';
+import { plural } from './words.js';
 
 /** A POSIX shell single-quoted string. */
 const shellQuote = (text) => `'${text.replace(/'/g, `'\\''`)}'`;
@@ -16,6 +17,7 @@ export class JsonPanel {
     this.root = root;
     this.app = app;
     this.dirty = false;
+    this.awaiting = null;  // the body applied here, until the server has answered it
     const areaId = uid();
     this.area = h('textarea.scene-json', { id: areaId, spellcheck: false, rows: 18, 'aria-describedby': `${areaId}-status` });
     this.status = h('p.json-status', { id: `${areaId}-status`, role: 'status' });
@@ -50,12 +52,32 @@ export class JsonPanel {
     if (!this.curl.hidden) this.curl.value = curlCommand(this.app.origin, this.app.bodyText());
   }
 
+  /** Sends the text; "Applied." waits for the server's answer (rendered()). */
   applyEdits() {
     const error = this.app.applyText(this.area.value);
     if (error) { this.setStatus(error, true); return; }
     this.dirty = false;
-    this.setStatus('Applied.');
+    this.awaiting = this.app.bodyText();
+    this.setStatus('Sent: waiting for the server…');
     this.refresh();
+  }
+
+  /**
+   * The server's answer for `body` (problem null: an image). Only the answer
+   * for the applied scene says "Applied." or why not; once the scene was
+   * edited again, an answer for it no longer comes, and the status clears.
+   */
+  rendered(body, problem) {
+    if (this.awaiting === null) return;
+    if (body !== this.awaiting) {
+      if (this.app.bodyText() !== this.awaiting) { this.awaiting = null; this.setStatus(''); }
+      return;  // an answer to an older request
+    }
+    this.awaiting = null;
+    if (!problem) { this.setStatus('Applied.'); return; }
+    const errors = problem.errors?.length ?? 0;
+    this.setStatus(`Not applied: ${problem.detail ?? problem.title ?? 'the server refused this scene'}`
+      + (errors ? ` (${plural(errors, 'error')}, shown beside the controls; the image shows the last valid scene)` : ''), true);
   }
 
   async loadFile() {

@@ -2,16 +2,21 @@
 // server's schema, the live preview and everything around it.
 import { SceneSchema } from './schema.js';
 import { getAt, setAt, removeAt, clone, tidy, prettyJson } from './scene.js';
-import { h, button, FormContext } from './widgets.js';
+import { h, button, FormContext, forgetListSections } from './widgets.js';
 import { ErrorSlots } from './errors.js';
 import { RenderClient } from './render-client.js';
-import { imageSection, cameraSection, lightModelSection, lightsSection, fullLight } from './panels.js';
+import { outputSection, shadeModelSection, cameraSection, lightModelSection, lightsSection, fullLight } from './panels.js';
 import { objectsSection, materialsSection } from './objects-panel.js';
 import { fullCamera, orbit, zoom } from './camera-math.js';
 import { drawLights } from './overlay.js';
 import { ComparePanel } from './compare.js';
 import { JsonPanel } from './json-panel.js';
 import { decodePng } from './image-metrics.js';
+import { glHints } from './gl-hints.js';
+import { showPresetInfo } from './preset-info.js';
+import { UrlState, fragmentFor, readLocation } from './url-state.js';
+import { drawObjectLabels } from './object-labels.js';
+import { plural } from './words.js';
 
 const kFirstPreset = 'sphere';
 const kOrbitRadPerImage = Math.PI;   // dragging across the whole image turns the eye half way round
@@ -26,7 +31,10 @@ class App {
     this.schema = schema;
     this.presets = presets;
     this.scene = {};
-    this.current = null;   // the image on screen: {seq, blob, contentType, pixels?}
+    this.current = null;   // the image on screen: {seq, blob, contentType, body, scene, pixels?}
+    this.preset = null;    // the preset last loaded: {info (from /v1/presets), body (its scene, as sent)}
+    this.url = new UrlState();
+    this.restoring = false; // loading what the address says: nothing to write back
     this.errorSlots = new ErrorSlots();
     this.ctx = new FormContext({
       get: (pointer) => getAt(this.scene, pointer),
@@ -60,34 +68,82 @@ class App {
 
   body() { return JSON.stringify(this.scene); }
 
-  /** After any edit: the JSON panel, the lights overlay and a (debounced) render. */
+  /**
+   * After any edit: the JSON panel, the GL notes, the preset's highlight, the
+   * address (debounced) and a (debounced) render. The lights overlay follows
+   * the image, not the edit: it is drawn when the image arrives.
+   */
   changed() {
     this.json.refresh();
-    this.drawOverlay();
+    this.showHints();
+    this.showPreset();
     document.body.dataset.renderState = 'pending';
     this.client.schedule(this.body());
+    if (!this.restoring) this.url.schedule(this.fragment());
+  }
+
+  /** Is the scene the preset last loaded, unedited? */
+  pristine() { return this.preset !== null && this.preset.body === this.body(); }
+
+  fragment() {
+    return fragmentFor(this.pristine() ? null : this.scene, this.preset?.info.name, this.pristine());
+  }
+
+  showPreset() {
+    const pristine = this.pristine();
+    document.querySelectorAll('#presets button').forEach((b) =>
+      b.setAttribute('aria-pressed', String(pristine && b.dataset.preset === this.preset.info.name)));
+    showPresetInfo($('#preset-info'), this.preset?.info, !pristine);
   }
 
   buildControls() {
     const controls = $('#controls');
     const focusedId = document.activeElement?.id;
     this.ctx.reset();
+    // The lecture's subjects first: lights and the light model | shade model and materials;
+    // the camera and the output settings after them, folded.
     controls.replaceChildren(
-      imageSection(this.ctx, this.schema, this.scene),
-      cameraSection(this.ctx, this.schema, this.scene),
-      lightModelSection(this.ctx, this.schema, this.scene),
-      lightsSection(this.ctx, this.schema, this.scene),
-      objectsSection(this.ctx, this.schema, this.scene),
-      materialsSection(this.ctx, this.schema, this.scene));
+      h('div.controls-column', {},
+        lightsSection(this.ctx, this.schema, this.scene),
+        lightModelSection(this.ctx, this.schema, this.scene)),
+      h('div.controls-column', {},
+        shadeModelSection(this.ctx, this.schema, this.scene),
+        objectsSection(this.ctx, this.schema, this.scene),
+        materialsSection(this.ctx, this.schema, this.scene),
+        cameraSection(this.ctx, this.schema, this.scene),
+        outputSection(this.ctx, this.schema, this.scene)));
     if (focusedId) document.getElementById(focusedId)?.focus();
+    this.hintsShown = null;
     if (this.lastProblem) this.placeErrors(this.lastProblem);
   }
 
   loadScene(scene) {
     this.scene = scene;
     this.json.dirty = false;
+    forgetListSections();
     this.buildControls();
     this.changed();
+  }
+
+  /** GL's surprises in this scene: beside their controls, and the bigger ones under the image. */
+  showHints() {
+    const hints = glHints(this.scene, (i) => this.schema.lightDefaults(i), this.schema.defaults('material'));
+    const key = JSON.stringify(hints);
+    if (key === this.hintsShown) return;
+    this.hintsShown = key;
+    document.querySelectorAll('#controls .gl-hint').forEach((p) => p.remove());
+    for (const hint of hints) {
+      const found = this.errorSlots.find(hint.pointer);
+      if (found) found.slot.error.before(h('p.gl-hint', { dataset: { pointer: hint.pointer } }, hint.text));
+    }
+    const surprises = hints.filter((hint) => hint.surprise);
+    const notes = $('#gl-notes');
+    notes.hidden = surprises.length === 0;
+    notes.replaceChildren(...(surprises.length ? [h('ul', {}, ...surprises.map((hint) => {
+      const found = this.errorSlots.find(hint.pointer);
+      return h('li', { dataset: { pointer: hint.pointer } }, h('code', {}, hint.pointer), ` ${hint.text} `,
+        found ? button('Show control', () => found.slot.focus(), { 'aria-label': `Show the control for ${hint.pointer}` }) : null);
+    }))] : []));
   }
 
   applyText(text) {
@@ -98,11 +154,42 @@ class App {
     return null;
   }
 
-  async loadPreset(name) {
-    const response = await fetch(`/v1/presets/${encodeURIComponent(name)}`);
-    if (!response.ok) return this.showStatus(`Preset ${name}: HTTP ${response.status}`, true);
-    this.loadScene(await response.json());
-    document.querySelectorAll('#presets button').forEach((b) => b.setAttribute('aria-pressed', String(b.dataset.preset === name)));
+  /** Fetches a preset's scene; null (and a message) when there is none of that name. */
+  async presetScene(name) {
+    const info = this.presets.find((p) => p.name === name);
+    const response = info ? await fetch(info.href ?? `/v1/presets/${encodeURIComponent(name)}`) : null;
+    if (!response?.ok) {
+      this.showStatus(`Preset ${name}: ${response ? `HTTP ${response.status}` : 'no preset of that name'}`, true);
+      return null;
+    }
+    return { info, scene: await response.json() };
+  }
+
+  /** Loads a preset; `history`: 'push' (a click), 'replace' (the first scene) or 'none' (the back button). */
+  async loadPreset(name, history = 'push') {
+    const found = await this.presetScene(name);
+    if (!found) return false;
+    this.preset = { info: found.info, body: JSON.stringify(found.scene) };
+    this.restoring = history === 'none';
+    try { this.loadScene(found.scene); } finally { this.restoring = false; }
+    if (history === 'push') this.url.push(this.fragment());
+    else if (history === 'replace') this.url.replace(this.fragment());
+    return true;
+  }
+
+  /** Loads what the address names: a preset, or a scene (edited from a preset, when it says which). */
+  async loadLocation(history) {
+    const wanted = readLocation();
+    if (wanted?.error) this.showStatus(`${wanted.error}: showing the first preset instead`, true);
+    if (wanted?.scene) {
+      const base = wanted.preset ? await this.presetScene(wanted.preset) : null;
+      this.preset = base ? { info: base.info, body: JSON.stringify(base.scene) } : null;
+      this.restoring = true;
+      try { this.loadScene(wanted.scene); } finally { this.restoring = false; }
+      return true;
+    }
+    if (wanted?.preset && await this.loadPreset(wanted.preset, history)) return true;
+    return false;
   }
 
   buildPresets() {
@@ -123,7 +210,7 @@ class App {
   showImage(result) {
     const image = $('#image');
     const old = image.src;
-    this.current = { seq: result.seq, blob: result.blob, contentType: result.contentType, body: result.body };
+    this.current = { seq: result.seq, blob: result.blob, contentType: result.contentType, body: result.body, scene: JSON.parse(result.body) };
     this.shownBody = result.body;
     this.lastProblem = null;
     this.errorSlots.hide();
@@ -144,6 +231,8 @@ class App {
     if (old) setTimeout(() => URL.revokeObjectURL(old), 0);
     this.showStats(result);
     this.compare.update();
+    this.json.rendered(result.body, null);
+    this.drawOverlay();
     image.decode?.().then(() => this.drawOverlay()).catch(() => {});
   }
 
@@ -152,7 +241,7 @@ class App {
       .map((t) => h('span.timing', { dataset: { name: t.name } }, `${t.name} ${t.dur.toFixed(1)} ms`));
     const cache = result.timings.find((t) => t.name === 'cache');
     $('#stats').replaceChildren(
-      h('span', { id: 'triangles' }, `${Number(result.triangles ?? 0).toLocaleString('en')} triangles`),
+      h('span', { id: 'triangles' }, plural(Number(result.triangles ?? 0), 'triangle')),
       ...timing,
       cache ? h('span.timing', { dataset: { name: 'cache' } }, `cache ${cache.desc}`) : null,
       h('span.timing', {}, `round trip ${result.elapsedMs.toFixed(0)} ms`));
@@ -166,6 +255,7 @@ class App {
     $('#stage').classList.add('stale');
     this.placeErrors(problem);
     if (problem.code === 'malformed_json') this.json.showSyntaxError(problem);
+    this.json.rendered(result.body, problem);
   }
 
   placeErrors(problem) {
@@ -195,27 +285,40 @@ class App {
     return current.pixels;
   }
 
-  size() {
-    return { width: this.scene.width ?? this.schema.sceneLeaf('width').default,
-      height: this.scene.height ?? this.schema.sceneLeaf('height').default };
+  size(scene = this.scene) {
+    return { width: scene.width ?? this.schema.sceneLeaf('width').default,
+      height: scene.height ?? this.schema.sceneLeaf('height').default };
   }
 
-  camera() { return fullCamera(this.scene.camera, this.schema.defaults('camera')); }
+  camera(scene = this.scene) { return fullCamera(scene.camera, this.schema.defaults('camera')); }
 
+  /** The lights and the objects' labels of the scene the image on screen shows (not of a later edit the server refused). */
   drawOverlay() {
     const canvas = $('#overlay');
     const image = $('#image');
-    const show = $('#show-lights').checked && !image.hidden;
+    const scene = this.current?.scene;
+    const show = $('#show-lights').checked && !image.hidden && scene !== undefined;
     canvas.hidden = !show;
-    if (!show) return;
-    const { width, height } = this.size();
-    const lights = (this.scene.lights ?? [{}]).map((light, i) => fullLight(this.schema, light, i));
+    if (!scene) return;
+    const { width, height } = this.size(scene);
     try {
+      drawObjectLabels($('#labels'), { scene, camera: this.camera(scene), width, height,
+        defaultShininess: this.schema.defaults('material').shininess, radiusOf: (object) => this.radiusOf(object) });
+      if (!show) return;
+      const lights = (scene.lights ?? [{}]).map((light, i) => fullLight(this.schema, light, i));
       drawLights(canvas, { width: image.clientWidth || width, height: image.clientHeight || height },
-        { camera: this.camera(), width, height, lights });
+        { camera: this.camera(scene), width, height, lights });
     } catch (error) {
       console.warn('lights overlay:', error);
     }
+  }
+
+  /** How far an object reaches from its origin before its transform: its radius or size. */
+  radiusOf(object) {
+    for (const key of ['radius', 'outerRadius', 'size', 'base'])
+      if (typeof object[key] === 'number') return object[key];
+    const leaf = (key) => this.schema.objectLeaf(object.shape, key).default;
+    return leaf('radius') ?? leaf('outerRadius') ?? leaf('size') ?? 1;
   }
 
   /** Orbit by dragging, zoom with the wheel, both also from the keyboard. */
@@ -271,7 +374,9 @@ async function start() {
     ]);
     const app = new App(schema, presets);
     window.glint = app;  // for the console and the end-to-end tests
-    if (presets.some((p) => p.name === kFirstPreset)) await app.loadPreset(kFirstPreset);
+    window.addEventListener('popstate', () => { app.url.cancel(); app.loadLocation('none'); });
+    if (await app.loadLocation('replace')) return;
+    if (presets.some((p) => p.name === kFirstPreset)) await app.loadPreset(kFirstPreset, 'replace');
     else app.loadScene({ objects: [{ shape: schema.shapes()[0] }] });
   } catch (error) {
     document.body.dataset.renderState = 'failed';

@@ -1,12 +1,14 @@
 // Objects (shape, tessellation, shade model, transform steps, front and back
 // material) and the named materials they may refer to.
-import { h, section, button, uid, numberField, vectorField, colorField, selectField, listField } from './widgets.js';
+import { h, section, setSectionOpen, button, uid, numberField, vectorField, colorField, selectField, listField } from './widgets.js';
 import { ordered, autoField } from './panels.js';
 import { clone, toRgba, fromRgba, grayOf, joinPointer } from './scene.js';
+import { plural } from './words.js';
 
 const kMaterialOrder = ['color', 'ambient', 'diffuse', 'specular', 'emission', 'shininess'];
 const kSimpleKeys = ['color', 'specular', 'shininess'];  // TW: one colour, one gray, the exponent
 const kNewObjectMaterial = { color: 0.8 };               // GL's default diffuse, as TW's one colour
+const kMaxOpenObjects = 5;  // more objects than this (the teddy bear's 12) start folded
 
 export function objectsSection(ctx, schema, scene) {
   const objects = scene.objects ?? [];
@@ -16,18 +18,19 @@ export function objectsSection(ctx, schema, scene) {
   const add = button('Add object', () => {
     const object = { shape: shapeSelect.value, material: clone(kNewObjectMaterial) };
     for (const key of schema.requiredShapeKeys(object.shape)) object[key] = exampleFor(key);
+    setSectionOpen(`/objects/${objects.length}/geometry`, true);  // a new object: its shape is what is edited next
     ctx.setQuiet('/objects', [...clone(objects), object]);
     ctx.rebuild();
   });
-  return section(ctx, { pointer: '/objects', title: `Objects (${objects.length})`, actions: [shapeSelect, add] },
+  return section(ctx, { pointer: '/objects', title: `Objects (${objects.length}) and their materials`, actions: [shapeSelect, add] },
     objects.length === 0 ? h('p.hint', {}, 'Nothing is drawn yet: add an object or load a preset.') : null,
-    ...objects.map((object, index) => objectSection(ctx, schema, scene, object, index)));
+    ...objects.map((object, index) => objectSection(ctx, schema, scene, object, index, objects.length <= kMaxOpenObjects)));
 }
 
 // A required array with no default (a mesh's positions): one triangle to start from.
 function exampleFor(key) { return key === 'positions' ? [0, 0, 0, 1, 0, 0, 0, 1, 0] : []; }
 
-function objectSection(ctx, schema, scene, object, index) {
+function objectSection(ctx, schema, scene, object, index, open) {
   const base = `/objects/${index}`;
   const move = (delta) => () => {
     const next = clone(ctx.get('/objects'));
@@ -63,12 +66,16 @@ function objectSection(ctx, schema, scene, object, index) {
   const sceneShade = scene.shadeModel ?? schema.sceneLeaf('shadeModel').default;
   const shade = selectField(ctx, { pointer: `${base}/shadeModel`, leaf: schema.objectLeaf(object.shape, 'shadeModel'),
     inherit: `(the scene's: ${sceneShade})`, label: 'shadeModel (this object)' });
-  return section(ctx, { pointer: base, title: `Object ${index} · ${object.shape ?? '?'}`, actions, className: 'object' },
+  const materialName = typeof object.material === 'string' ? ` · "${object.material}"` : '';
+  // The material leads (the lecture's subject); shape, tessellation and transform are folded below it.
+  const geometry = section(ctx, { title: 'shape, tessellation, shade model and transform', key: `${base}/geometry`, open: false, className: 'nested.geometry' },
     h('p.hint', {}, schema.shapeDescription(object.shape)),
     shapeField, ...parameters, shade,
-    transformSection(ctx, schema, object, base),
+    transformSection(ctx, schema, object, base));
+  return section(ctx, { pointer: base, title: `Object ${index} · ${object.shape ?? '?'}${materialName}`, actions, className: 'object', open },
     materialSection(ctx, schema, scene, `${base}/material`, 'material (front)'),
-    backMaterialSection(ctx, schema, scene, object, base));
+    backMaterialSection(ctx, schema, scene, object, base),
+    geometry);
 }
 
 function changeShape(ctx, schema, index, shape) {
@@ -90,7 +97,7 @@ function transformSection(ctx, schema, object, base) {
     ctx.rebuild();
   });
   const leaf = schema.objectLeaf(object.shape, 'transform');
-  return section(ctx, { pointer: `${base}/transform`, title: `transform (${steps.length} steps, ${leaf.glName})`,
+  return section(ctx, { pointer: `${base}/transform`, title: `transform (${plural(steps.length, 'step')}, ${leaf.glName})`,
     open: steps.length > 0, actions: [kindSelect, add], className: 'nested' },
     h('p.hint', {}, leaf.description),
     ...steps.map((step, j) => stepField(ctx, kinds, steps, `${base}/transform`, j)));
@@ -185,6 +192,7 @@ function materialFields(ctx, schema, pointer, material) {
     if (key === 'color') return colorField(ctx, { pointer: at, leaf, fallback: defaults.diffuse });
     if (key === 'specular' && simple)
       return colorField(ctx, { pointer: at, leaf, label: 'specular (gray)', gray: true, fallback: 0 });
+    if (leaf.kind === 'color') return colorField(ctx, { pointer: at, leaf, fallback: defaults[key] });
     return autoField(ctx, at, leaf, { fallback: defaults[key] });
   });
   return [tw, ...fields];
@@ -231,7 +239,8 @@ export function materialsSection(ctx, schema, scene) {
     ctx.setQuiet(joinPointer(['materials', name]), { color: 0.8 });
     ctx.rebuild();
   });
-  return section(ctx, { pointer: '/materials', title: `Named materials (${Object.keys(materials).length})`, open: false,
+  const count = Object.keys(materials).length;
+  return section(ctx, { pointer: '/materials', title: `Named materials (${count})`, open: count > 0,
     actions: [nameInput, add] },
     ...Object.keys(materials).map((name) => {
       const pointer = joinPointer(['materials', name]);

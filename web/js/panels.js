@@ -6,13 +6,18 @@ import { h, section, button, numberField, vectorField, colorField, selectField, 
 import { lightKind, toRgba, fromRgba, clone } from './scene.js';
 import { normalize } from './camera-math.js';
 
-const kImageOrder = ['width', 'height', 'background', 'samples', 'format', 'shadeModel'];
+const kOutputOrder = ['width', 'height', 'background', 'samples', 'format'];
 const kCameraOrder = ['eye', 'center', 'up', 'projection', 'fovy', 'left', 'right', 'bottom', 'top', 'near', 'far'];
 const kOrthoOnly = ['left', 'right', 'bottom', 'top'];
 const kLightModelOrder = ['ambient', 'localViewer', 'twoSide', 'colorControl', 'specularTerm'];
 const kLightOrder = ['enabled', 'position', 'space', 'color', 'ambient', 'diffuse', 'specular',
   'constantAttenuation', 'linearAttenuation', 'quadraticAttenuation', 'spotDirection', 'spotCutoff', 'spotExponent'];
 const kNestedSceneKeys = ['camera', 'lightModel', 'lights', 'materials', 'objects'];
+// Light colours may exceed 1 (docs/SCENE.md: GL clamps the lit sum, not each term):
+// their sliders travel to 2; the boxes take any number.
+const kLightColorSpan = 2;
+
+const isGray = (color) => typeof color === 'number' || (Array.isArray(color) && color[0] === color[1] && color[1] === color[2]);
 
 /** The keys of `properties` in `order`, then any others the schema has. */
 export function ordered(properties, order, skip = []) {
@@ -37,11 +42,18 @@ export function autoField(ctx, pointer, leaf, options = {}) {
   }
 }
 
-export function imageSection(ctx, schema) {
-  const keys = ordered(schema.root.properties, kImageOrder, kNestedSceneKeys);
-  return section(ctx, { pointer: '', title: 'Image' },
-    ...keys.map((key) => autoField(ctx, `/${key}`, schema.sceneLeaf(key),
-      key === 'shadeModel' ? { label: 'shadeModel (scene-wide)' } : {})));
+/** Image size, format, sampling, renderer: everything that is not the lecture's, folded. */
+export function outputSection(ctx, schema) {
+  const keys = ordered(schema.root.properties, kOutputOrder, [...kNestedSceneKeys, 'shadeModel']);
+  return section(ctx, { pointer: '', title: 'Output settings', open: false, className: 'output' },
+    h('p.hint', {}, 'Image size, background, sampling, format, detail and renderer.'),
+    ...keys.map((key) => autoField(ctx, `/${key}`, schema.sceneLeaf(key))));
+}
+
+/** glShadeModel for the whole scene (an object may override it). */
+export function shadeModelSection(ctx, schema) {
+  return section(ctx, { title: 'Shade model' },
+    autoField(ctx, '/shadeModel', schema.sceneLeaf('shadeModel'), { label: 'shadeModel (scene-wide)' }));
 }
 
 export function cameraSection(ctx, schema, scene) {
@@ -55,15 +67,20 @@ export function cameraSection(ctx, schema, scene) {
         onchange: (value) => { ctx.setQuiet('/camera/projection', value); ctx.rebuild(); } });
     return autoField(ctx, `/camera/${key}`, leaf, key === 'up' ? { hint: undefined } : {});
   });
-  return section(ctx, { pointer: '/camera', title: 'Camera' },
+  return section(ctx, { pointer: '/camera', title: 'Camera', open: false },
     h('p.hint', {}, 'Drag the image to orbit, use the wheel to zoom (or focus the image: arrow keys, + and −).'),
     ...fields);
 }
 
 export function lightModelSection(ctx, schema) {
   const keys = ordered(schema.properties('lightModel'), kLightModelOrder);
-  return section(ctx, { pointer: '/lightModel', title: 'Light model', open: false },
-    ...keys.map((key) => autoField(ctx, `/lightModel/${key}`, schema.lightModelLeaf(key))));
+  return section(ctx, { pointer: '/lightModel', title: 'Light model' },
+    ...keys.map((key) => {
+      const leaf = schema.lightModelLeaf(key);
+      // The global ambient is usually a grey: TW's twAmbient(value).
+      if (key === 'ambient') return colorField(ctx, { pointer: '/lightModel/ambient', leaf, span: kLightColorSpan, gray: isGray(ctx.get('/lightModel/ambient') ?? leaf.default) });
+      return autoField(ctx, `/lightModel/${key}`, leaf);
+    }));
 }
 
 /** Light i with every field filled in, as the server would (colour shorthand included). */
@@ -125,8 +142,8 @@ function lightSection(ctx, schema, light, index) {
     const leaf = leafOf(key);
     const pointer = `${base}/${key}`;
     if (key === 'position') return vectorField(ctx, { pointer, leaf, fallback: defaults.position });
-    if (key === 'color') return colorField(ctx, { pointer, leaf, fallback: defaults.diffuse });
-    if (leaf.kind === 'color') return colorField(ctx, { pointer, leaf, fallback: defaults[key] });
+    if (key === 'color') return colorField(ctx, { pointer, leaf, fallback: defaults.diffuse, span: kLightColorSpan });
+    if (leaf.kind === 'color') return colorField(ctx, { pointer, leaf, fallback: defaults[key], span: kLightColorSpan });
     return autoField(ctx, pointer, leaf, { fallback: defaults[key] });
   });
   return section(ctx, { pointer: base, title: `GL_LIGHT${index} · ${kind}`, actions: [remove], className: 'light' },

@@ -31,10 +31,10 @@ export function h(tag, attrs = {}, ...children) {
 const kSoftSpan = 10;        // positions, directions, ortho extents, attenuation factors
 const kColorTravel = [0, 1]; // colour components (GL clamps the final colour to [0, 1])
 
-function travel(leaf, value, hint) {
+function travel(leaf, value, hint, colorSpan = kColorTravel[1]) {
   let lo = leaf.min, hi = leaf.max;
   const step = leaf.kind === 'integer' || leaf.itemKind === 'integer' ? 1 : undefined;
-  if (hint === 'color') { lo ??= kColorTravel[0]; hi ??= kColorTravel[1]; }
+  if (hint === 'color') { lo ??= kColorTravel[0]; hi ??= colorSpan; }
   const span = Math.max(kSoftSpan, 2 * Math.abs(Number(value) || 0));
   if (hint === 'angle') { lo ??= -180; hi ??= 180; }
   lo ??= hi !== undefined ? Math.min(hi - span, 0) : -span;
@@ -74,8 +74,8 @@ function fieldRow(ctx, pointer, id, children, focusTarget) {
 }
 
 /** A slider with its numeric field. get() reads the value, write(v) stores it. */
-function sliderPair({ id, leaf, label, value, write, hint, rangeHidden }) {
-  const t = travel(leaf, value, hint);
+function sliderPair({ id, leaf, label, value, write, hint, rangeHidden, span }) {
+  const t = travel(leaf, value, hint, span);
   const number = h('input.num', { type: 'number', id, step: String(t.step), value: String(value),
     'aria-describedby': rangeHidden ? undefined : `${id}-range ${id}-error` });
   if (leaf.min !== undefined && !leaf.alsoAllowed?.length && !leaf.minExclusive) number.min = String(leaf.min);
@@ -134,51 +134,75 @@ export function vectorField(ctx, { pointer, leaf, label, names, fallback, hint }
 }
 
 const hex = (x) => Math.round(Math.min(1, Math.max(0, x)) * 255).toString(16).padStart(2, '0');
+const kChannels = ['r', 'g', 'b', 'a'];
+// Which colours the user switched to one grey slider (or back), by pointer:
+// kept across rebuilds of the controls.
+const grayModes = new Map();
 
-/** A colour: a swatch (clamped to what a screen shows) and r, g, b, a numbers. */
-export function colorField(ctx, { pointer, leaf, label, fallback, gray }) {
+/**
+ * A colour: a swatch (clamped to what a screen shows), and either a slider and
+ * a number box per channel (r, g, b, a) or one grey slider for r = g = b (TW's
+ * twAmbient(value), a grey specular), switched by a button. A grey with alpha 1
+ * is written as the contract's one-number shorthand.
+ * `span` is how far the colour sliders travel when the schema sets no bound
+ * (light colours may exceed 1); the boxes take any value.
+ */
+export function colorField(ctx, { pointer, leaf, label, fallback, gray, span = 1 }) {
   const id = uid();
+  const name = label ?? leaf.name;
   const current = () => toRgba(ctx.get(pointer), fallback ?? leaf.default);
-  if (gray) return grayField(ctx, { pointer, leaf, label, id, fallback });
-  const swatch = h('input.swatch', { type: 'color', 'aria-label': `${label ?? leaf.name} (colour picker)` });
-  const numbers = ['r', 'g', 'b', 'a'].map((name, i) => {
-    const input = h('input.num.small', { type: 'number', step: '0.01', id: i === 0 ? id : uid(),
-      'aria-label': `${label ?? leaf.name} ${name}` });
-    input.addEventListener('input', () => {
-      if (!Number.isFinite(input.valueAsNumber)) return;
-      const rgba = current(); rgba[i] = input.valueAsNumber; write(rgba, false);
-    });
-    return h('span.component', {}, h('span.component-name', { 'aria-hidden': 'true' }, name), input);
-  });
-  const inputs = numbers.map((n) => n.querySelector('input'));
-  const show = (rgba, skipNumbers) => {
-    swatch.value = `#${hex(rgba[0])}${hex(rgba[1])}${hex(rgba[2])}`;
-    if (!skipNumbers) inputs.forEach((input, i) => {
-      if (document.activeElement !== input) input.value = String(tidy(rgba[i]));
-    });
+  const isGray = () => grayModes.get(pointer) ?? (gray || typeof ctx.get(pointer) === 'number');
+  const swatch = h('input.swatch', { type: 'color', 'aria-label': `${name} (colour picker)` });
+  const body = h('div.channels', {});
+  const mode = button('one grey slider', () => {
+    const toGray = !isGray();
+    grayModes.set(pointer, toGray);
+    if (toGray) {
+      const rgba = current();
+      const g = tidy((rgba[0] + rgba[1] + rgba[2]) / 3);
+      if (rgba.slice(0, 3).some((c) => c !== g)) write([g, g, g, rgba[3]], true);
+    }
+    render();
+  }, { 'aria-label': `${name}: one grey slider for r, g and b`, class: 'gray-toggle' });
+  let pairs = [];
+  const write = (rgba, asGray) => {
+    ctx.set(pointer, asGray && rgba[3] === 1 ? rgba[0] : fromRgba(rgba));
+    show();
   };
-  const write = (rgba, fromSwatch) => { ctx.set(pointer, fromRgba(rgba)); show(rgba, !fromSwatch); };
+  const channelLeaf = (i) => ({ ...leaf, kind: 'number', ...(i === 3 ? { min: leaf.min ?? 0, max: leaf.max ?? 1 } : {}) });
+  const row = (text, pair) => h('div.component-row', {}, h('label.component', { for: pair.number.id }, text), pair.element);
+  function render() {
+    const rgba = current();
+    const grayNow = isGray();
+    mode.setAttribute('aria-pressed', String(grayNow));
+    if (grayNow) {
+      const pair = sliderPair({ id, leaf: channelLeaf(0), label: `${name} grey`, value: tidy((rgba[0] + rgba[1] + rgba[2]) / 3),
+        hint: 'color', span, write: (v) => { const next = current(); write([v, v, v, next[3]], true); } });
+      pairs = [{ pair, of: (c) => tidy((c[0] + c[1] + c[2]) / 3) }];
+      body.replaceChildren(row('grey', pair));
+    } else {
+      pairs = kChannels.map((channel, i) => ({ of: (c) => tidy(c[i]), pair: sliderPair({ id: i === 0 ? id : uid(), leaf: channelLeaf(i),
+        label: `${name} ${channel}`, value: tidy(rgba[i]), hint: 'color', span: i === 3 ? 1 : span, rangeHidden: i !== 0,
+        write: (v) => { const next = current(); next[i] = v; write(next, false); } }) }));
+      body.replaceChildren(...pairs.map(({ pair }, i) => row(kChannels[i], pair)));
+    }
+    show();
+  }
+  function show() {
+    const rgba = current();
+    swatch.value = `#${hex(rgba[0])}${hex(rgba[1])}${hex(rgba[2])}`;
+    for (const { pair, of } of pairs) pair.set(of(rgba));
+  }
   swatch.addEventListener('input', () => {
     const v = swatch.value, rgba = current();
     for (let i = 0; i < 3; i++) rgba[i] = tidy(parseInt(v.slice(1 + 2 * i, 3 + 2 * i), 16) / 255);
-    write(rgba, true);
+    if (isGray() && (rgba[0] !== rgba[1] || rgba[1] !== rgba[2])) { grayModes.set(pointer, false); write(rgba, false); render(); return; }
+    write(rgba, isGray());
   });
-  show(current());
-  ctx.refreshers.push(() => show(current()));
-  return fieldRow(ctx, pointer, id, [head(leaf, id, label), h('div.color', {}, swatch, ...numbers)],
-    () => inputs[0]);
-}
-
-/** TW's gray: one number standing for [g, g, g, 1]. */
-function grayField(ctx, { pointer, leaf, label, id, fallback }) {
-  const current = () => {
-    const v = ctx.get(pointer) ?? fallback ?? leaf.default;
-    return typeof v === 'number' ? v : toRgba(v).slice(0, 3).reduce((a, b) => a + b, 0) / 3;
-  };
-  const pair = sliderPair({ id, leaf: { ...leaf, kind: 'number' }, label: label ?? leaf.name,
-    value: tidy(current()), hint: 'color', write: (v) => ctx.set(pointer, v) });
-  ctx.refreshers.push(() => pair.set(tidy(current())));
-  return fieldRow(ctx, pointer, id, [head(leaf, id, label), pair.element], () => pair.number);
+  render();
+  ctx.refreshers.push(show);
+  return fieldRow(ctx, pointer, id, [head(leaf, id, label), h('div.color', {}, swatch, mode), body],
+    () => pairs[0]?.pair.number);
 }
 
 /** A string enum (or a numeric one such as samples) as a select. */
@@ -227,15 +251,30 @@ export function listField(ctx, { pointer, leaf, label }) {
   return fieldRow(ctx, pointer, id, [head(leaf, id, label), area], () => area);
 }
 
+// Sections the user opened or closed, by pointer (or title): a rebuild of the
+// controls (adding a light, switching a shape) keeps them as they were.
+const openSections = new Map();
+
 /** A group box that errors at or below `pointer` fall back to. */
-export function section(ctx, { pointer, title, open = true, actions = [], className = '' }, ...children) {
+export function section(ctx, { pointer, title, open = true, actions = [], className = '', key }, ...children) {
   const error = h('p.field-error', { role: 'alert', hidden: true });
   const summary = h('summary', {}, h('span.section-title', {}, title));
   const toolbar = actions.length ? h('div.section-actions', {}, ...actions) : null;
-  const details = h(`details.section${className ? '.' + className : ''}`, { open, dataset: { pointer } },
+  const remembered = key ?? pointer ?? title;
+  const details = h(`details.section${className ? '.' + className : ''}`,
+    { open: openSections.get(remembered) ?? open, dataset: pointer !== undefined ? { pointer } : undefined },
     summary, toolbar, error, ...children);
+  details.addEventListener('toggle', () => openSections.set(remembered, details.open));
   if (pointer !== undefined) ctx.errorSlots.register(pointer, { row: details, error, focus: () => summary.focus() });
   return details;
+}
+
+/** Opens (or closes) a section the next time the controls are built. */
+export function setSectionOpen(key, open) { openSections.set(key, open); }
+
+/** Forgets what was opened under lights and objects: a new scene starts as built. */
+export function forgetListSections() {
+  for (const key of [...openSections.keys()]) if (/^\/(lights|objects)\//.test(key)) openSections.delete(key);
 }
 
 export function button(label, onclick, attrs = {}) {

@@ -70,7 +70,8 @@ test('switching the shade model changes the image: flat shows facets', async ({ 
   await settled(page);
   const flat = await imageStats(page);
   expect(flat.colours).toBeLessThan(smooth.colours / 4);
-  // The object's own shade model overrides the scene's.
+  // The object's own shade model overrides the scene's (folded with its shape, under its material).
+  await page.locator('details.object[data-pointer="/objects/0"] details.geometry > summary').click();
   await field(page, '/objects/0/shadeModel').locator('select').selectOption('phong');
   await settled(page);
   expect((await imageStats(page)).colours).toBeGreaterThan(flat.colours * 4);

@@ -15,16 +15,17 @@ async function preset(page, name) {
 }
 
 test('screenshot: the page at 1280×800 with the lights shown', async ({ page }, testInfo) => {
+  // The first screen, unscrolled: the image, the lights and the material.
   await openPage(page);
   await preset(page, 'light-types');
   await page.getByLabel('Show lights').check();
-  await page.locator('#controls details.section').filter({ hasText: 'Image' }).first().locator('summary').click();
-  // Scroll the controls column (not the window) to the spotlight.
-  await page.locator('#controls').evaluate((controls) => {
-    const light = controls.querySelectorAll('details.light')[2];
-    controls.scrollTop += light.getBoundingClientRect().top - controls.getBoundingClientRect().top;
-  });
   await page.screenshot({ path: target(testInfo, 'page-1280.png') });
+});
+
+test('screenshot: the material study, each sphere labelled with its shininess', async ({ page }, testInfo) => {
+  await openPage(page);
+  await preset(page, 'material-study');
+  await page.locator('.viewer').screenshot({ path: target(testInfo, 'material-study.png') });
 });
 
 test('screenshot: a saved state compared with the current image', async ({ page }, testInfo) => {
@@ -52,9 +53,10 @@ test('screenshot: a validation error beside its control', async ({ page, expectP
   await light.screenshot({ path: target(testInfo, 'error.png') });
 });
 
-test('screenshot: phone width', async ({ page }, testInfo) => {
+test('screenshot: phone width, the image pinned while a light\'s colour is edited', async ({ page }, testInfo) => {
   await page.setViewportSize({ width: 390, height: 844 });
   await openPage(page);
-  await preset(page, 'teddy-bear');
+  await preset(page, 'light-types');
+  await field(page, '/lights/2/diffuse').evaluate((el) => el.scrollIntoView({ block: 'end' }));
   await page.screenshot({ path: target(testInfo, 'phone.png') });
 });
