@@ -25,7 +25,7 @@ services:
       # worker per core each would only fight over the same cores.
       GLINT_WORKERS: ${GLINT_WORKERS:-1}
       GLINT_LOG_FORMAT: json
-      # GLINT_EGL_PLATFORM: device      # on a GPU host; see the README's GPU notes
+      # GLINT_EGL_PLATFORM: device      # on a GPU host; see docs/DEPLOYMENT.md, GPU nodes
     init: true
     read_only: true
     tmpfs:

@@ -63,7 +63,7 @@ void MeshBuilder::quad_strip(std::span<const std::uint32_t> strip) {
 
 namespace {
 
-// TW's twDrawUnitSquare as SCENE-V1.md defines it: vertex (i,j) at
+// TW's twDrawUnitSquare as docs/SCENE.md defines it: vertex (i,j) at
 // (i/n, j/m, 0), normal +z; quad (i,j) is the triangles (v00, v10, v11) and
 // (v00, v11, v01), in that vertex order: the contract fixes it, so flat
 // shading lights the first half at v11 and the second at v01 (GL's

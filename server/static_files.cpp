@@ -1,6 +1,6 @@
 // GET / and the web page's files, from --web-root. Every path is resolved
 // (symlinks included) and must stay inside the root: cpp-httplib's own
-// set_mount_point follows symlinks out of it (shared/PLATFORM.md).
+// set_mount_point follows symlinks out of it.
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -12,6 +12,12 @@ namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
+
+// The page's own scripts, styles and fetches only; images also from blob:
+// (the rendered image) and data: (the empty favicon); no plugins, no framing.
+constexpr const char* kPagePolicy =
+    "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; "
+    "object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'";
 
 const char* mime_for(const fs::path& file) {
   static const std::pair<const char*, const char*> kTypes[] = {
@@ -59,7 +65,7 @@ void install_static_routes(httplib::Server& server, Service& service) {
     std::ostringstream content;
     content << in.rdbuf();
     res.set_header("Cache-Control", "no-cache");
-    res.set_header("X-Content-Type-Options", "nosniff");
+    if (file.extension() == ".html") res.set_header("Content-Security-Policy", kPagePolicy);
     res.set_content(content.str(), mime_for(file));
   });
 }

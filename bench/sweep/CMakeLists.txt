@@ -1,5 +1,5 @@
-# glint_sweep (issue 5, item 3): the speed-accuracy sweep behind the README's
-# "The measured trade". Writes docs/sweep/*.csv; bench/sweep/pareto.gp plots them.
+# glint_sweep (issue 5, item 3): the speed-accuracy sweep behind
+# docs/ACCURACY.md's "The measured trade". Writes docs/sweep/*.csv; bench/sweep/pareto.gp plots them.
 # It starts build/server/glint for the end-to-end HTTP times, with the tests'
 # ServerProcess (reused, as glint_bench reuses the conformance test's legacy GL).
 add_executable(glint_sweep glint_sweep.cpp ${PROJECT_SOURCE_DIR}/tests/server/server_process.cpp)

@@ -1,4 +1,4 @@
-# The Pareto plots of the speed-accuracy sweep (README "The measured trade").
+# The Pareto plots of the speed-accuracy sweep (docs/ACCURACY.md, "The measured trade: the sweep").
 # From the repository root, after build/bench/sweep/glint_sweep --out docs/sweep:
 #   gnuplot bench/sweep/pareto.gp                               # 256x256, in process
 #   gnuplot -e "time='http'" bench/sweep/pareto.gp              # 256x256, over HTTP

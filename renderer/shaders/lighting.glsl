@@ -1,5 +1,5 @@
 // OpenGL 2.1 fixed-function lighting, in eye coordinates (GL 2.1 spec §2.14.1,
-// equations 2.2-2.5; shared/GL-LIGHTING.md):
+// equations 2.2-2.5; docs/LIGHTING.md):
 //
 //   c_pri = e_cm + a_cm*a_cs
 //         + sum_i att_i * spot_i * [ a_cm*a_cli + (n.VP_i) d_cm*d_cli + f_i (n.h_i)^s s_cm*s_cli ]

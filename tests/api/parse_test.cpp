@@ -1,4 +1,4 @@
-// parse_scene: every field, default and shorthand of shared/SCENE-V1.md.
+// parse_scene: every field, default and shorthand of docs/SCENE.md.
 // Rejections are in parse_errors_test.cpp.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // The random conformance scenes: lights, materials, shapes, transforms and
-// cameras drawn from fixed seeds, inside SCENE-V1.md's ranges.
+// cameras drawn from fixed seeds, inside docs/SCENE.md's ranges.
 #include <cmath>
 #include <random>
 #include <utility>
@@ -195,7 +195,7 @@ Object random_object(Random& r, const Scene& scene) {
     o.back_material = random_material(r, allow_zero_shininess);
     // Shininess 0 on exactly one side puts Mesa on its general LIT path with
     // an exponent of 0, where llvmpipe's pow(0, 0) is 0 (its degenerate
-    // path and GL-LIGHTING.md: 1) wherever n.h <= 0 < n.l: not glint's
+    // path and docs/LIGHTING.md: 1) wherever n.h <= 0 < n.l: not glint's
     // to match. Both sides 0 or neither.
     double& front = o.material.shininess;
     double& back = o.back_material.shininess;

@@ -1,5 +1,5 @@
 // The hand-picked conformance scenes: one per feature of the lighting model
-// (GL 2.1 §2.14.1, shared/GL-LIGHTING.md), each in a flat and a smooth variant.
+// (GL 2.1 §2.14.1, docs/LIGHTING.md), each in a flat and a smooth variant.
 #include "tests/renderer/conformance_scenes.h"
 
 #include <functional>

@@ -2,7 +2,7 @@
 // (conformance_scenes.cpp), each pinning one feature of the GL 2.1 lighting
 // model, and randomly generated ones from fixed seeds (conformance_random.cpp).
 // Built directly as api/scene.h structs (scene_builders.h), every value inside
-// SCENE-V1.md's ranges; flat and smooth shading only (phong and specularTerm
+// docs/SCENE.md's ranges; flat and smooth shading only (phong and specularTerm
 // "reflection" have no fixed-function equivalent).
 #pragma once
 

@@ -40,7 +40,7 @@ Float4 to_float(const glm::dvec4& c) {
 }
 
 // GL_LIGHTi as a GL 2.1 program sets it. Position and spot direction are
-// specified with the modelview that SCENE-V1.md names for the light's space
+// specified with the modelview that docs/SCENE.md names for the light's space
 // loaded: the viewing matrix for "world", the identity for "eye" (§2.14.2:
 // GL transforms them by the modelview current at the call).
 void set_light(GLenum id, const Light& light, const glm::dmat4& view) {
@@ -85,7 +85,7 @@ void set_light_model(const LightModel& model) {
 // its general path, LIT with dots.y = n.h and dots.w = 1e-9, where
 // (n.h)^1e-9 rounds to exactly 1.0f for any n.h above 2^-60: the spec's
 // value. Not where n.h <= 0 < n.l (a normal turned from the viewer, lit
-// from the side): there LIT gives max(n.h, 0)^1e-9 = 0 where GL-LIGHTING.md
+// from the side): there LIT gives max(n.h, 0)^1e-9 = 0 where docs/LIGHTING.md
 // (and Mesa's own degenerate path) give 1; so the scenes that rely on this
 // keep n.h > 0 (conformance_scenes.cpp). Used only where Mesa would
 // otherwise hit the defect, so that its degenerate path stays under test in
@@ -221,7 +221,7 @@ std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene, RenderTimin
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glEnable(GL_LIGHTING);
-  glEnable(GL_NORMALIZE);  // SCENE-V1.md: normals renormalized, as TW enables
+  glEnable(GL_NORMALIZE);  // docs/LIGHTING.md: normals renormalized, as TW enables
   glDisable(GL_COLOR_MATERIAL);
   glFrontFace(GL_CCW);
   glEnableClientState(GL_VERTEX_ARRAY);

@@ -1,6 +1,6 @@
 // Small builders for the conformance scenes (conformance_scenes.cpp,
 // conformance_random.cpp): api/scene.h structs stated the way a GL program
-// states them (glTranslate, glLightfv, twColor ...), with SCENE-V1.md's
+// states them (glTranslate, glLightfv, twColor ...), with docs/SCENE.md's
 // defaults where nothing is said.
 #pragma once
 
@@ -99,7 +99,7 @@ inline Object object(Shape shape, std::vector<TransformStep> transform, const Ma
   o.shape = std::move(shape);
   o.transform = std::move(transform);
   o.material = m;
-  o.back_material = m;  // SCENE-V1.md: backMaterial defaults to material
+  o.back_material = m;  // docs/SCENE.md: backMaterial defaults to material
   o.shade_model = shade;
   return o;
 }

@@ -483,7 +483,7 @@ TEST(ShapeAnalyticTest, SquareGridAndTrianglesInTheContractsOrder) {
     const Vec last = position(mesh, mesh.indices[t + 2]);
     EXPECT_GT(cross(sub(b, a), sub(last, a))[2], 0.0);  // CCW
   }
-  // Quad (i,j) exactly as SCENE-V1.md names it: (v00, v10, v11), (v00, v11, v01),
+  // Quad (i,j) exactly as docs/SCENE.md names it: (v00, v10, v11), (v00, v11, v01),
   // so the provoking (last) vertices are v11 and v01. Quad (0,0), then quad (3,2).
   EXPECT_EQ(std::vector<std::uint32_t>(mesh.indices.begin(), mesh.indices.begin() + 6),
             (std::vector<std::uint32_t>{0, 1, 6, 0, 6, 5}));

@@ -1,5 +1,5 @@
 // End-to-end tests of the web page in Debian's Chromium against a real
-// `glint serve` (shared/PLATFORM.md, "Browser tests"). No browser is
+// `glint serve` (docs/TESTING.md, "The browser tests"). No browser is
 // downloaded: executablePath is the system's.
 //   GLINT_BIN       the server binary (default ../../build/server/glint)
 //   GLINT_WEB_PORT  its port (default: a free one, picked once per run)
