@@ -44,6 +44,7 @@ test('screenshot: a saved state compared with the current image', async ({ page 
 
 test('screenshot: a validation error beside its control', async ({ page, expectPageErrors }, testInfo) => {
   expectPageErrors(httpStatusError(422));
+  await page.setViewportSize({ width: 1280, height: 1900 });  // the whole light section, unscrolled
   await openPage(page);
   await applySceneJson(page, { lights: [{ position: [0, 1, 2, 1], spotDirection: [0, -0.5, -1], spotCutoff: 120 }],
     objects: [{ shape: 'teapot', material: { color: [0.8, 0.5, 0.2], specular: 1, shininess: 50 } }] });
