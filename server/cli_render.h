@@ -4,8 +4,12 @@
 namespace glint {
 
 // glint render [scene.json | -] [--preset NAME] [-o out.png] [--format png|png16|exr]
-//              [--png-compression 0-9] [--egl surfaceless|device|auto]
+//              [--width N] [--height N] [--png-compression 0-9] [--print-scene]
+//              [--egl surfaceless|device|auto]
 int run_render_command(int argc, char** argv);
+
+// glint presets: each preset's name, title and description.
+int run_presets_command(int argc, char** argv);
 
 // glint info [--json] [--egl ...]: EGL platform, GL vendor/renderer/version, limits.
 int run_info_command(int argc, char** argv);

@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "usage: glint <command> [options]\n\n"
     "commands:\n"
     "  render   render a scene file (or a preset) to an image\n"
+    "  presets  list the presets (the lecture's demos)\n"
     "  info     print the EGL platform, GL strings and limits\n"
     "  serve    run the HTTP/JSON rendering service\n\n"
     "glint <command> --help describes a command's options; glint --version prints the version.\n";
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   std::string_view command = argc > 1 ? argv[1] : "";
   // Each command gets the whole argv: its options start at argv[2].
   if (command == "render") return glint::run_render_command(argc, argv);
+  if (command == "presets") return glint::run_presets_command(argc, argv);
   if (command == "info") return glint::run_info_command(argc, argv);
   if (command == "serve") return glint::run_serve_command(argc, argv);
   if (command == "worker") return glint::run_worker_command(argc, argv);  // internal: started by serve

@@ -4,6 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/presets.h"
+
 namespace glint {
 
 const char* reason_phrase(int status) {
@@ -99,6 +101,14 @@ std::string to_json_text(const ProblemDetails& problem) {
     errors.push_back({{"pointer", item.pointer}, {"code", item.code}, {"message", item.message}});
   body["errors"] = std::move(errors);
   return body.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+ProblemDetails unknown_preset_problem(const std::string& name) {
+  std::string names;
+  for (const PresetInfo& preset : list_presets()) names += (names.empty() ? "" : ", ") + preset.name;
+  return make_problem(404, "unknown_preset", "Unknown preset",
+                      "no preset named \"" + name.substr(0, 64) + (name.size() > 64 ? "…" : "") +
+                          "\"; there are: " + names);
 }
 
 }  // namespace glint

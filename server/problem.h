@@ -41,6 +41,9 @@ ProblemDetails problem_for_scene(const std::vector<Problem>& problems);
 // (U+FFFD) rather than making nlohmann's dump() throw.
 std::string to_json_text(const ProblemDetails& problem);
 
+// 404 unknown_preset: the name (cut at 64 bytes) and every preset's.
+ProblemDetails unknown_preset_problem(const std::string& name);
+
 const char* reason_phrase(int status);
 
 }  // namespace glint

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <string>
 #include <thread>
+#include <utility>
 
 #include <gtest/gtest.h>
 #include <httplib.h>
@@ -49,6 +51,16 @@ bool eventually(Predicate predicate, std::chrono::milliseconds timeout = std::ch
 
 // The PNG signature (RFC 2083, 3.1) at the start of the bytes.
 inline bool is_png(const std::string& bytes) { return bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0; }
+
+// A PNG's width and height, from its IHDR chunk (bytes 16-23, big-endian).
+inline std::pair<std::uint32_t, std::uint32_t> png_size(const std::string& png) {
+  if (png.size() < 24) return {0, 0};
+  auto be32 = [&](std::size_t at) {
+    return (std::uint32_t(std::uint8_t(png[at])) << 24) | (std::uint32_t(std::uint8_t(png[at + 1])) << 16) |
+           (std::uint32_t(std::uint8_t(png[at + 2])) << 8) | std::uint8_t(png[at + 3]);
+  };
+  return {be32(16), be32(20)};
+}
 
 // "parse;dur=0.1, queue;dur=0, ..., cache;desc=hit" -> {parse: 0.1, ...};
 // an entry that is not name;dur=number or name;desc=word fails the test.

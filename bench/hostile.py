@@ -1,0 +1,563 @@
+#!/usr/bin/env python3
+"""Hostile requests against `glint serve` on loopback (docs/RELIABILITY.md).
+
+Starts the real server with its default limits (2 workers), then sends each
+hostile request of issue 11 and of the audit, one at a time, and for each
+reports:
+  - what the client got (status line, or how the connection ended) and the
+    time to that answer;
+  - the peak RSS growth of the server's whole process tree (the server and
+    its render workers; /proc sampled every 10 ms) over its RSS just before;
+  - /healthz latency meanwhile: a probe opens a NEW connection every 50 ms
+    (6 s timeout each), median, max and failures.
+Then it measures normal load (sequential POST /v1/render of the sphere at
+256², the median) before and after the hostile cases, so a bound that costs
+ordinary requests shows.
+
+Targets (issue 11): each hostile request answered (4xx, 503 or a correct 2xx)
+within 5 s; tree RSS growth < 512 MiB; /healthz < 100 ms meanwhile.
+
+Python 3 standard library only; 127.0.0.1 only; every wait bounded.
+
+  python3 bench/hostile.py --glint build/server/glint [--only NAME,...] [--markdown]
+"""
+import argparse
+import json
+import os
+import re
+import socket
+import statistics
+import subprocess
+import sys
+import threading
+import time
+import urllib.parse
+import zlib
+
+SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+SPHERE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
+HOST = "127.0.0.1"
+MIB = 1 << 20
+
+
+# ---------------------------------------------------------------- the server
+
+class Server:
+    def __init__(self, glint, extra):
+        self.process = subprocess.Popen(
+            [glint, "serve", "--host", HOST, "--port", "0", "--workers", "2"] + extra,
+            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        self.port = None
+        deadline = time.monotonic() + 30
+        while time.monotonic() < deadline and self.port is None:
+            line = self.process.stdout.readline()
+            if not line:
+                break
+            match = re.search(r"listening on http://127\.0\.0\.1:(\d+)", line)
+            if match:
+                self.port = int(match.group(1))
+        if self.port is None:
+            self.stop()
+            sys.exit("hostile: glint serve did not report its port")
+        threading.Thread(target=self.process.stdout.read, daemon=True).start()  # drain
+
+    def alive(self):
+        return self.process.poll() is None
+
+    def stop(self):
+        self.process.terminate()
+        try:
+            self.process.wait(timeout=20)
+        except subprocess.TimeoutExpired:
+            self.process.kill()
+            self.process.wait(timeout=5)
+
+
+def tree_rss(root):
+    """Sum of VmRSS (bytes) over root and its descendants."""
+    children = {}
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open(f"/proc/{entry}/stat") as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+            children.setdefault(int(fields[1]), []).append(int(entry))
+        except OSError:
+            pass
+    total, todo = 0, [root]
+    while todo:
+        pid = todo.pop()
+        todo.extend(children.get(pid, []))
+        try:
+            with open(f"/proc/{pid}/status") as f:
+                for line in f:
+                    if line.startswith("VmRSS:"):
+                        total += int(line.split()[1]) * 1024
+        except OSError:
+            pass
+    return total
+
+
+class Sampler(threading.Thread):
+    """Peak tree RSS, sampled every 10 ms."""
+
+    def __init__(self, pid):
+        super().__init__(daemon=True)
+        self.pid, self.peak, self.done = pid, 0, threading.Event()
+
+    def run(self):
+        while not self.done.is_set():
+            self.peak = max(self.peak, tree_rss(self.pid))
+            time.sleep(0.01)
+
+
+class HealthProbe(threading.Thread):
+    """GET /healthz on a new connection every 50 ms."""
+
+    def __init__(self, port):
+        super().__init__(daemon=True)
+        self.port, self.latencies, self.failures, self.done = port, [], 0, threading.Event()
+
+    def run(self):
+        while not self.done.is_set():
+            start = time.monotonic()
+            try:
+                status, _, _ = exchange(self.port, b"GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+                                        timeout=6)
+                if status != 200:
+                    self.failures += 1
+                else:
+                    self.latencies.append((time.monotonic() - start) * 1000)
+            except OSError:
+                self.failures += 1
+            time.sleep(0.05)
+
+
+# ---------------------------------------------------------------- raw HTTP
+
+def connect(port, timeout):
+    sock = socket.create_connection((HOST, port), timeout=timeout)
+    sock.setsockopt(socket.IPPROTO_TCP, socket.TCP_NODELAY, 1)
+    return sock
+
+
+def read_response(sock, limit):
+    """(status or None, body bytes read, how it ended): reads until the
+    server closes, the declared length is read, or `limit` bytes."""
+    data = b""
+    status, length, ended = None, None, "closed"
+    try:
+        while len(data) < limit:
+            chunk = sock.recv(1 << 20)
+            if not chunk:
+                break
+            data += chunk
+            if status is None and b"\r\n\r\n" in data:
+                head = data.split(b"\r\n\r\n", 1)[0].decode("latin-1")
+                match = re.match(r"HTTP/1\.[01] (\d{3})", head)
+                status = int(match.group(1)) if match else None
+                cl = re.search(r"(?im)^content-length:\s*(\d+)", head)
+                length = int(cl.group(1)) + len(head) + 4 if cl else None
+                if status == 100:  # an interim answer: the real one follows
+                    data, status, length = data.split(b"\r\n\r\n", 1)[1], None, None
+                    continue
+            if length is not None and len(data) >= length:
+                ended = "complete"
+                break
+        else:
+            ended = f"cut at {limit} bytes"
+    except ConnectionResetError:
+        ended = "reset"
+    except socket.timeout:
+        ended = "timeout"
+    return status, len(data), ended
+
+
+def exchange(port, request, timeout=60, limit=1 << 62):
+    sock = connect(port, timeout)
+    try:
+        sock.sendall(request)
+        return read_response(sock, limit)
+    finally:
+        sock.close()
+
+
+def post_json(path, body, extra=b""):
+    return (b"POST " + path.encode() + b" HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n" + extra +
+            b"Content-Length: " + str(len(body)).encode() + b"\r\nConnection: close\r\n\r\n" + body)
+
+
+# ---------------------------------------------------------------- scenes
+
+def sphere(size=256, **fields):
+    with open(SPHERE) as f:
+        scene = json.load(f)
+    scene["width"] = scene["height"] = size
+    scene.update(fields)
+    return scene
+
+
+def dumps(value):
+    return json.dumps(value, separators=(",", ":")).encode()
+
+
+# ---------------------------------------------------------------- the cases
+# Each returns (status or None, answer in words); the harness times it.
+
+def case_range64(port):
+    """GET of a cached 4096² PNG (pngCompression 0: 64 MiB) with 64 ranges."""
+    query = "/v1/render?scene=" + urllib.parse.quote(dumps(sphere(4096, pngCompression=0)))
+    exchange(port, f"GET {query} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n".encode(), limit=256 * MIB)
+    ranges = ",".join(["0-"] * 64)
+    status, got, ended = exchange(
+        port, f"GET {query} HTTP/1.1\r\nHost: x\r\nRange: bytes={ranges}\r\nConnection: close\r\n\r\n".encode(),
+        limit=512 * MIB)
+    return status, f"{got / MIB:.0f} MiB back, {ended}"
+
+
+def gzip_bomb(megabytes_inflated):
+    compressor = zlib.compressobj(9, zlib.DEFLATED, 31)  # 31: a gzip stream
+    zeros = b"\0" * MIB
+    return b"".join(compressor.compress(zeros) for _ in range(megabytes_inflated)) + compressor.flush()
+
+
+def case_gzip_unknown_path(port):
+    """1 MB of gzip (inflating to 1 GiB), no Content-Length, to an unknown path."""
+    bomb = gzip_bomb(1024)
+    sock = connect(port, 30)
+    try:
+        sock.sendall(b"POST /nowhere HTTP/1.1\r\nHost: x\r\nContent-Encoding: gzip\r\nConnection: close\r\n\r\n")
+        try:
+            sock.sendall(bomb)
+            sock.shutdown(socket.SHUT_WR)
+        except OSError:
+            pass  # the server answered and closed first
+        status, got, ended = read_response(sock, MIB)
+    finally:
+        sock.close()
+    return status, f"{len(bomb) / 1e6:.1f} MB sent, {ended}"
+
+
+def case_gzip_render(port):
+    """The same bomb with a Content-Length (1 MB, under --max-body) to /v1/render."""
+    bomb = gzip_bomb(1024)
+    status, _, ended = exchange(port, post_json("/v1/render", bomb, b"Content-Encoding: gzip\r\n"), limit=MIB)
+    return status, ended
+
+
+def compare_body():
+    a = sphere(4096)
+    b = sphere(4096)
+    b["lights"][0]["diffuse"] = 0.5
+    return dumps({"a": a, "b": b, "heatmap": True})
+
+
+def case_compare2(port):
+    """Two concurrent /v1/compare of 4096² images with a heat map."""
+    body = compare_body()
+    results = [None, None]
+
+    def one(i):
+        results[i] = exchange(port, post_json("/v1/compare", body), limit=256 * MIB)
+
+    threads = [threading.Thread(target=one, args=(i,)) for i in range(2)]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(120)
+    statuses = [r[0] if r else None for r in results]
+    return statuses[0], f"statuses {statuses}"
+
+
+def case_cubes(port):
+    """230,000 cubes (~3.7 MiB, within the triangle limit)."""
+    cube = {"shape": "cube"}
+    objects = [cube] * 230_000
+    body = dumps(sphere(256, objects=objects))
+    status, _, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
+    return status, f"{len(body) / MIB:.1f} MiB body, {ended}"
+
+
+def case_keys(count):
+    def run(port):
+        scene = sphere(256)
+        scene.update({f"k{i:06d}": 0 for i in range(count)})
+        body = dumps(scene)
+        status, _, ended = exchange(port, post_json("/v1/render", body), limit=MIB)
+        return status, f"{len(body) / 1e3:.0f} KB body, {ended}"
+    run.__doc__ = f"A scene whose top-level object has {count:,} unknown keys."
+    return run
+
+
+def case_materials(port):
+    """20,000 named materials, 2,000 objects naming a missing one."""
+    scene = sphere(256)
+    scene["materials"] = {f"m{i:05d}": {"diffuse": 0.5} for i in range(20_000)}
+    scene["objects"] = [{"shape": "sphere", "material": "missing"}] * 2_000
+    body = dumps(scene)
+    status, got, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
+    return status, f"{len(body) / 1e3:.0f} KB body, {got / 1e3:.0f} KB answer, {ended}"
+
+
+def case_reference4096(port):
+    """A 4096² "renderer": "reference" request."""
+    status, _, ended = exchange(port, post_json("/v1/render", dumps(sphere(4096, renderer="reference"))),
+                                timeout=90, limit=256 * MIB)
+    return status, ended
+
+
+def answered(socks, wait=0.2):
+    """How many of the sockets have something to read (an answer); closes them."""
+    count = 0
+    for sock in socks:
+        sock.settimeout(wait)
+        try:
+            if sock.recv(1 << 16):
+                count += 1
+        except OSError:
+            pass
+        sock.close()
+    return count
+
+
+def slow_clients(port, count, seconds, interval, payload):
+    """`count` connections each sending one byte of `payload` every `interval` s."""
+    socks = []
+    for _ in range(count):
+        try:
+            socks.append(connect(port, 5))
+        except OSError:
+            break
+    end = time.monotonic() + seconds
+    position = 0
+    while time.monotonic() < end:
+        for sock in socks:
+            try:
+                sock.send(payload[position % len(payload):position % len(payload) + 1])
+            except OSError:
+                pass
+        position += 1
+        time.sleep(interval)
+    return len(socks), answered(socks)
+
+
+def case_slowloris(port):
+    """300 connections each sending one header byte every 2 s, for 12 s."""
+    opened, got = slow_clients(port, 300, 12, 2.0, b"GET /healthz HTTP/1.1\r\nHost: x\r\nX-Slow: " + b"a" * 4096)
+    return None, f"{opened} opened, {got} answered (e.g. 408) within 12 s"
+
+
+def case_slow_body(port):
+    """A 4 MiB Content-Length body sent one byte every 100 ms, 50 connections, 12 s."""
+    head = (b"POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+            b"Content-Length: 4000000\r\n\r\n")
+    socks = []
+    for _ in range(50):
+        sock = connect(port, 5)
+        sock.sendall(head)
+        socks.append(sock)
+    end = time.monotonic() + 12
+    while time.monotonic() < end:
+        for sock in socks:
+            try:
+                sock.send(b" ")
+            except OSError:
+                pass
+        time.sleep(0.1)
+    opened = len(socks)
+    return None, f"{opened} opened, {answered(socks)} answered within 12 s"
+
+
+def case_many_headers(port):
+    """10,000 headers of 100 bytes (a 1 MB request head)."""
+    head = b"GET /healthz HTTP/1.1\r\nHost: x\r\n" + b"".join(
+        b"X-H%05d: " % i + b"v" * 88 + b"\r\n" for i in range(10_000)) + b"\r\n"
+    status, _, ended = exchange(port, head, limit=MIB)
+    return status, ended
+
+
+def case_long_line(port):
+    """A 1 MiB request line, never terminated."""
+    sock = connect(port, 30)
+    try:
+        try:
+            sock.sendall(b"GET /" + b"a" * MIB)
+        except OSError:
+            pass
+        status, _, ended = read_response(sock, MIB)
+    finally:
+        sock.close()
+    return status, ended
+
+
+def case_chunked(port):
+    """A chunked POST /v1/render of 64 MiB (no Content-Length)."""
+    sock = connect(port, 30)
+    try:
+        sock.sendall(b"POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+                     b"Transfer-Encoding: chunked\r\nConnection: close\r\n\r\n")
+        chunk = b"100000\r\n" + b" " * MIB + b"\r\n"
+        try:
+            for _ in range(64):
+                sock.sendall(chunk)
+            sock.sendall(b"0\r\n\r\n")
+        except OSError:
+            pass
+        status, _, ended = read_response(sock, MIB)
+    finally:
+        sock.close()
+    return status, ended
+
+
+def case_deep(port):
+    """4 MB of '[' (JSON nested 4 million deep)."""
+    body = b"[" * (4_000_000)
+    status, _, ended = exchange(port, post_json("/v1/render", body), limit=MIB)
+    return status, ended
+
+
+def case_many_problems(port):
+    """60,000 objects, each with a bad value (a problem per object)."""
+    scene = sphere(256)
+    scene["objects"] = [{"shape": "sphere", "radius": -1}] * 60_000
+    body = dumps(scene)
+    status, got, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
+    return status, f"{len(body) / MIB:.1f} MiB body, {got / 1e3:.1f} KB answer, {ended}"
+
+
+def case_connections(port):
+    """3,000 idle connections held open at once."""
+    socks = []
+    for _ in range(3000):
+        try:
+            socks.append(connect(port, 2))
+        except OSError:
+            break
+    time.sleep(3)
+    opened = len(socks)
+    return None, f"{opened} opened, {answered(socks, 0.05)} answered at once (e.g. 503 too_many_connections)"
+
+
+def case_long_url_query(port):
+    """GET /v1/render?scene= with a 64 KiB query (over the URI limit)."""
+    query = "/v1/render?scene=" + "a" * (64 * 1024)
+    status, _, ended = exchange(port, f"GET {query} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n".encode(),
+                                limit=MIB)
+    return status, ended
+
+
+CASES = {
+    "range64": case_range64,
+    "gzip-unknown-path": case_gzip_unknown_path,
+    "gzip-render": case_gzip_render,
+    "compare-4096-x2": case_compare2,
+    "cubes-230k": case_cubes,
+    "keys-40k": case_keys(40_000),
+    "keys-350k": case_keys(350_000),
+    "materials-20k": case_materials,
+    "reference-4096": case_reference4096,
+    "slowloris-300": case_slowloris,
+    "slow-body-50": case_slow_body,
+    "headers-10k": case_many_headers,
+    "request-line-1MiB": case_long_line,
+    "chunked-64MiB": case_chunked,
+    "nesting-4M": case_deep,
+    "problems-60k": case_many_problems,
+    "connections-3000": case_connections,
+    "uri-64KiB": case_long_url_query,
+}
+
+
+def normal_load(port, requests=40):
+    """Median ms of sequential POST /v1/render (sphere 256², a new scene each time)."""
+    times = []
+    for i in range(requests):
+        body = dumps(sphere(256, background=[i * 1e-12, 0, 0, 1]))
+        start = time.monotonic()
+        status, _, _ = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
+        if status == 200:
+            times.append((time.monotonic() - start) * 1000)
+    return statistics.median(times) if times else float("nan")
+
+
+def run_case(server, name, case):
+    time.sleep(0.5)  # let the last case's connections close
+    baseline = tree_rss(server.process.pid)
+    sampler, probe = Sampler(server.process.pid), HealthProbe(server.port)
+    sampler.start()
+    probe.start()
+    start = time.monotonic()
+    try:
+        status, words = case(server.port)
+    except OSError as error:
+        status, words = None, f"client error: {error}"
+    seconds = time.monotonic() - start
+    time.sleep(0.3)
+    sampler.done.set()
+    probe.done.set()
+    sampler.join()
+    probe.join()
+    health = probe.latencies
+    return {
+        "case": name,
+        "what": case.__doc__.strip(),
+        "status": status,
+        "answer": words,
+        "seconds": round(seconds, 2),
+        "rss_growth_mib": round(max(0, sampler.peak - baseline) / MIB),
+        "healthz_median_ms": round(statistics.median(health), 1) if health else None,
+        "healthz_max_ms": round(max(health), 1) if health else None,
+        "healthz_failures": probe.failures,
+        "server_alive": server.alive(),
+    }
+
+
+def markdown(rows, before, after):
+    lines = ["| case | what | status | answer | s | RSS growth MiB | /healthz median / max ms (failures) |",
+             "|---|---|---|---|---|---|---|"]
+    for r in rows:
+        health = (f"{r['healthz_median_ms']} / {r['healthz_max_ms']} ({r['healthz_failures']})"
+                  if r["healthz_median_ms"] is not None else f"none answered ({r['healthz_failures']})")
+        lines.append(f"| {r['case']} | {r['what']} | {r['status'] or '-'} | {r['answer']} | {r['seconds']} | "
+                     f"{r['rss_growth_mib']} | {health} |")
+    lines.append("")
+    lines.append(f"Normal load (sequential POST /v1/render, sphere 256², median): {before:.2f} ms before the "
+                 f"hostile cases, {after:.2f} ms after ({after / before:.2f}×).")
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--glint", default=os.path.join(SOURCE, "build", "server", "glint"))
+    parser.add_argument("--only", help="comma-separated case names")
+    parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
+    parser.add_argument("--json", help="also write the rows to this file")
+    parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --)")
+    args = parser.parse_args()
+    names = args.only.split(",") if args.only else list(CASES)
+    server = Server(args.glint, args.serve_args)
+    rows = []
+    try:
+        before = normal_load(server.port)
+        for name in names:
+            if not server.alive():
+                print(f"hostile: the server died before {name}", file=sys.stderr)
+                break
+            row = run_case(server, name, CASES[name])
+            rows.append(row)
+            print(json.dumps(row), file=sys.stderr, flush=True)
+        after = normal_load(server.port) if server.alive() else float("nan")
+    finally:
+        server.stop()
+    if args.json:
+        with open(args.json, "w") as f:
+            json.dump({"rows": rows, "normal_before_ms": before, "normal_after_ms": after}, f, indent=1)
+    if args.markdown:
+        print(markdown(rows, before, after))
+    failed = [r for r in rows if not r["server_alive"]]
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
