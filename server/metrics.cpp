@@ -47,6 +47,11 @@ void Metrics::count_request(const std::string& route, const std::string& method,
   ++requests_[{route, method, status}];
 }
 
+void Metrics::count_refusal(const std::string& reason) {
+  std::lock_guard lock(mutex_);
+  ++refusals_[reason];
+}
+
 std::string Metrics::prometheus_text(const GaugeSnapshot& gauges) const {
   std::string out;
   header(out, "glint_http_requests_total", "counter", "HTTP requests answered, by route, method and status.");
@@ -60,6 +65,15 @@ std::string Metrics::prometheus_text(const GaugeSnapshot& gauges) const {
   }
   header(out, "glint_http_requests_in_flight", "gauge", "HTTP requests being handled now.");
   sample(out, "glint_http_requests_in_flight", http_in_flight_);
+  header(out, "glint_http_refused_total", "counter",
+         "Requests the connection guard answered before routing, by reason (the problem code).");
+  {
+    std::lock_guard lock(mutex_);
+    for (const auto& [reason, count] : refusals_)
+      out += "glint_http_refused_total{reason=\"" + reason + "\"} " + std::to_string(count) + "\n";
+  }
+  header(out, "glint_http_connections_open", "gauge", "Client connections open now.");
+  sample(out, "glint_http_connections_open", connections_open_);
 
   const std::pair<const Histogram*, const char*> histograms[] = {
       {&parse, "parse"}, {&queue, "queue"}, {&render, "render"},

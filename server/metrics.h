@@ -43,6 +43,10 @@ class Metrics {
   void count_request(const std::string& route, const std::string& method, int status);
   void http_started() { ++http_in_flight_; }
   void http_finished() { --http_in_flight_; }
+  // A request the connection guard answered itself (header_too_large, ...).
+  void count_refusal(const std::string& reason);
+  void connection_opened() { ++connections_open_; }
+  void connection_closed() { --connections_open_; }
 
   Histogram parse, queue, render, readback, encode, request;
 
@@ -52,6 +56,8 @@ class Metrics {
   mutable std::mutex mutex_;
   std::map<std::tuple<std::string, std::string, int>, std::uint64_t> requests_;
   std::atomic<int> http_in_flight_{0};
+  std::map<std::string, std::uint64_t> refusals_;
+  std::atomic<int> connections_open_{0};
 };
 
 }  // namespace glint

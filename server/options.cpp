@@ -38,6 +38,16 @@ auto integer(T ServeOptions::*field, std::int64_t low, std::int64_t high) {
   };
 }
 
+// An origin as browsers send it: scheme://host[:port], nothing after.
+std::optional<std::string> check_origin(const std::string& origin) {
+  std::size_t scheme_end = origin.find("://");
+  bool scheme_ok = origin.rfind("http://", 0) == 0 || origin.rfind("https://", 0) == 0;
+  bool rest_ok = scheme_end != std::string::npos && origin.size() > scheme_end + 3 &&
+                 origin.find_first_of("/?#*, \t", scheme_end + 3) == std::string::npos;
+  if (scheme_ok && rest_ok) return std::nullopt;
+  return "expected an origin like https://example.com or http://localhost:3000, got \"" + origin + "\"";
+}
+
 const std::vector<Flag>& flags() {
   static const std::vector<Flag> kFlags = {
       {"host", "address to listen on (default 127.0.0.1)",
@@ -72,8 +82,33 @@ const std::vector<Flag>& flags() {
        }},
       {"deadline-ms", "most milliseconds a render request may take, queue included (default 30000)",
        integer(&ServeOptions::deadline_ms, 1, 3'600'000)},
-      {"http-threads", "HTTP connections served at once (default 128)",
+      {"http-threads", "requests handled at once; slow clients hold none (default 128)",
        integer(&ServeOptions::http_threads, 4, 10000)},
+      {"max-connections", "client connections open at once; past it 503 (default 1024, below the fd limit)",
+       integer(&ServeOptions::max_connections, 1, 1'000'000)},
+      {"max-head-bytes", "largest request line + headers in bytes; past it 431 (default 16384)",
+       integer(&ServeOptions::max_head_bytes, 256, 1 << 20)},
+      {"max-headers", "most header fields in a request; past it 431 (default 100)",
+       integer(&ServeOptions::max_headers, 1, 10000)},
+      {"head-timeout-ms", "most milliseconds for a whole request head; past it 408 (default 10000)",
+       integer(&ServeOptions::head_timeout_ms, 1, 3'600'000)},
+      {"body-timeout-ms", "most milliseconds for a whole request body; past it 408 (default 30000)",
+       integer(&ServeOptions::body_timeout_ms, 1, 3'600'000)},
+      {"write-timeout-ms", "most milliseconds to write one response; then the connection closes (default 60000)",
+       integer(&ServeOptions::write_timeout_ms, 1, 3'600'000)},
+      {"keep-alive-ms", "most milliseconds an idle keep-alive connection stays open (default 5000)",
+       integer(&ServeOptions::keep_alive_ms, 1, 3'600'000)},
+      {"allow-origin", "CORS: answer this origin (repeatable; GLINT_ALLOW_ORIGIN: comma-separated; default: none)",
+       [](ServeOptions& o, const std::string& v) -> std::optional<std::string> {
+         for (std::size_t start = 0; start <= v.size();) {
+           std::size_t end = std::min(v.find(',', start), v.size());
+           std::string origin = v.substr(start, end - start);
+           if (auto error = check_origin(origin)) return error;
+           o.allow_origins.push_back(origin);
+           start = end + 1;
+         }
+         return std::nullopt;
+       }},
       {"png-compression", "PNG level 0-9 for scenes without pngCompression (default 1)",
        integer(&ServeOptions::png_compression, 0, 9)},
   };
@@ -102,6 +137,7 @@ std::variant<ServeOptions, OptionsHelp, std::string> parse_serve_options(
     if (it == environment.end()) continue;
     if (auto error = flag.set(options, it->second)) return env_name(flag.name) + ": " + *error;
   }
+  bool origins_from_flags = false;
   for (int i = 2; i < argc; ++i) {
     std::string argument = argv[i];
     if (argument == "--help" || argument == "-h") return OptionsHelp{};
@@ -117,6 +153,10 @@ std::variant<ServeOptions, OptionsHelp, std::string> parse_serve_options(
     }
     const Flag* flag = find_flag(name);
     if (!flag) return "unknown option --" + name + " (see glint serve --help)";
+    if (name == "allow-origin" && !origins_from_flags) {  // flags replace the environment's list
+      options.allow_origins.clear();
+      origins_from_flags = true;
+    }
     if (auto error = flag->set(options, value)) return "--" + name + ": " + *error;
   }
   if (options.workers == 0) options.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

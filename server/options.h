@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "renderer/image_io.h"
 
@@ -27,7 +28,16 @@ struct ServeOptions {
   std::string web_root;  // empty: <source>/web if it exists, else ./web
   LogFormat log_format = LogFormat::text;
   int deadline_ms = 30'000;
-  int http_threads = 128;  // connections served at once; keep >> expected clients
+  int http_threads = 128;  // complete requests handled at once (slow clients hold none)
+  // The connection guard (server/connection_guard.h): what one connection may cost.
+  int max_connections = 1024;  // open at once; past it: 503 too_many_connections (clamped below the fd limit)
+  int max_head_bytes = 16 << 10;  // request line + headers; past it: 431
+  int max_headers = 100;          // header fields; past it: 431
+  int head_timeout_ms = 10'000;   // a whole request head, from its first byte; past it: 408
+  int body_timeout_ms = 30'000;   // a whole body, from the end of its head; past it: 408
+  int write_timeout_ms = 60'000;  // a whole response; past it the connection is closed
+  int keep_alive_ms = 5'000;      // an idle keep-alive connection; then it is closed
+  std::vector<std::string> allow_origins;  // CORS: exactly these origins (empty: CORS off)
   // The level an absent pngCompression means (Limits::default_png_compression);
   // a scene's own pngCompression wins. The CLI's default, so the bytes agree.
   int png_compression = EncodeOptions::kDefaultPngCompression;

@@ -32,13 +32,7 @@ void send_problem(httplib::Response& res, ProblemDetails problem);
 // Closes the connection after this response, for when a request body is
 // left unread on the socket (too large, wrong type, wrong route): the rest of
 // it must not be parsed as further requests. Sends "Connection: close"; the
-// logger then calls end_connection().
+// HTTP layer then closes the connection once the response is written.
 void close_after(httplib::Response& res);
-
-// Shuts down the writing side of the request's connection once its response
-// has been written. cpp-httplib 0.11.4 keeps a connection alive whatever the
-// response says (only the request's Connection header counts) and gives
-// handlers no socket, so the socket is found by its addresses.
-void end_connection(const httplib::Request& req);
 
 }  // namespace glint

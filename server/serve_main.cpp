@@ -69,14 +69,16 @@ int run_serve_command(int argc, char** argv) {
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "
             << service.options.workers << " render workers" << std::endl;
 
-  // Run until SIGINT/SIGTERM: then stop accepting and let in-flight requests finish.
+  // Run until SIGINT/SIGTERM: then stop accepting, answer what the kernel
+  // had queued and every partial request 503 shutting_down, let requests
+  // already read finish (Connection: close), and return once all are closed.
   std::atomic<bool> served{false};
   std::thread signal_waiter([&] {
     int signal_number = 0;
     sigwait(&signals, &signal_number);
     if (served) return;
     std::cerr << "glint serve: " << (signal_number == SIGINT ? "SIGINT" : "SIGTERM")
-              << ": finishing in-flight requests\n";
+              << ": draining (queued and partial requests get 503 shutting_down; requests read are served)\n";
     while (!server.running() && !served) std::this_thread::sleep_for(std::chrono::milliseconds(5));
     server.stop();
   });

@@ -56,12 +56,60 @@ TEST(ServeOptions, MistakesAreMessagesNamingTheFlag) {
   EXPECT_TRUE(std::holds_alternative<OptionsHelp>(parse({"--help"})));
 }
 
+TEST(ServeOptions, ConnectionBoundsFromFlagOrEnvironment) {
+  ServeOptions defaults = std::get<ServeOptions>(parse({}));
+  EXPECT_EQ(defaults.max_connections, 1024);
+  EXPECT_EQ(defaults.max_head_bytes, 16384);
+  EXPECT_EQ(defaults.max_headers, 100);
+  EXPECT_EQ(defaults.head_timeout_ms, 10000);
+  EXPECT_EQ(defaults.body_timeout_ms, 30000);
+  EXPECT_EQ(defaults.write_timeout_ms, 60000);
+  EXPECT_EQ(defaults.keep_alive_ms, 5000);
+  EXPECT_TRUE(defaults.allow_origins.empty()) << "CORS is off unless origins are named";
+
+  ServeOptions set = std::get<ServeOptions>(
+      parse({"--max-connections", "10", "--max-head-bytes=4096", "--max-headers", "20", "--head-timeout-ms", "500"},
+            {{"GLINT_BODY_TIMEOUT_MS", "700"}, {"GLINT_WRITE_TIMEOUT_MS", "800"}, {"GLINT_KEEP_ALIVE_MS", "900"},
+             {"GLINT_MAX_CONNECTIONS", "99"}}));
+  EXPECT_EQ(set.max_connections, 10);
+  EXPECT_EQ(set.max_head_bytes, 4096);
+  EXPECT_EQ(set.max_headers, 20);
+  EXPECT_EQ(set.head_timeout_ms, 500);
+  EXPECT_EQ(set.body_timeout_ms, 700);
+  EXPECT_EQ(set.write_timeout_ms, 800);
+  EXPECT_EQ(set.keep_alive_ms, 900);
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-connections", "0"})));
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-head-bytes", "100"})));  // below 256
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--head-timeout-ms", "0"})));
+}
+
+TEST(ServeOptions, AllowOriginRepeatsAndFlagsReplaceTheEnvironment) {
+  using Origins = std::vector<std::string>;
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--allow-origin", "http://a.example", "--allow-origin=https://b.example:8443"}))
+                .allow_origins,
+            (Origins{"http://a.example", "https://b.example:8443"}));
+  EXPECT_EQ(std::get<ServeOptions>(parse({}, {{"GLINT_ALLOW_ORIGIN", "http://a.example,http://c.example"}})).allow_origins,
+            (Origins{"http://a.example", "http://c.example"}));
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--allow-origin", "http://b.example"}, {{"GLINT_ALLOW_ORIGIN", "http://a.example"}}))
+                .allow_origins,
+            (Origins{"http://b.example"}));
+  for (const char* bad : {"*", "a.example", "http://a.example/", "http://a.example/path", "ftp://a.example", "http://"}) {
+    auto result = parse({"--allow-origin", bad});
+    ASSERT_TRUE(std::holds_alternative<std::string>(result)) << bad;
+    EXPECT_NE(std::get<std::string>(result).find("--allow-origin"), std::string::npos) << bad;
+  }
+}
+
 TEST(ServeOptions, UsageNamesEveryFlagAndItsVariable) {
   std::string usage = serve_usage();
   for (const char* name : {"--host", "--port", "--workers", "--queue", "--max-body", "--max-pixels", "--max-triangles",
-                           "--cache-bytes", "--web-root", "--log-format", "--deadline-ms", "--png-compression"})
+                           "--cache-bytes", "--web-root", "--log-format", "--deadline-ms", "--png-compression",
+                           "--max-connections", "--max-head-bytes", "--max-headers", "--head-timeout-ms",
+                           "--body-timeout-ms", "--write-timeout-ms", "--keep-alive-ms", "--allow-origin"})
     EXPECT_NE(usage.find(name), std::string::npos) << name;
   EXPECT_NE(usage.find("GLINT_MAX_TRIANGLES"), std::string::npos);
+  EXPECT_NE(usage.find("GLINT_HEAD_TIMEOUT_MS"), std::string::npos);
+  EXPECT_NE(usage.find("GLINT_ALLOW_ORIGIN"), std::string::npos);
 }
 
 }  // namespace
