@@ -89,7 +89,9 @@ export class SceneSchema {
     const node = this.resolve(raw) ?? {};
     const leaf = { name, kind: 'unknown', glName: node['x-glName'] ?? '', description: node.description ?? '' };
     if ('default' in node) leaf.default = node.default;
-    if (raw && raw.$ref === '#/$defs/color') return { ...leaf, kind: 'color' };
+    // A colour's channel bounds, if the contract sets any, are its array form's item bounds.
+    if (raw && raw.$ref === '#/$defs/color')
+      return { ...leaf, ...bounds(this.defs.color?.oneOf?.find((b) => b.type === 'array')?.items), kind: 'color' };
     if (node.anyOf) {
       const range = node.anyOf.find((b) => b.type);
       Object.assign(leaf, bounds(range), { kind: range.type });

@@ -30,6 +30,7 @@ export function h(tag, attrs = {}, ...children) {
 // slider takes any value; these only say how far the slider itself moves.
 const kSoftSpan = 10;        // positions, directions, ortho extents, attenuation factors
 const kColorTravel = [0, 1]; // colour components (GL clamps the final colour to [0, 1])
+const kMaxColorBoundsSpan = 4;  // schema bounds wider than this are guards, not a slider's travel
 
 function travel(leaf, value, hint, colorSpan = kColorTravel[1]) {
   let lo = leaf.min, hi = leaf.max;
@@ -169,7 +170,11 @@ export function colorField(ctx, { pointer, leaf, label, fallback, gray, span = 1
     ctx.set(pointer, asGray && rgba[3] === 1 ? rgba[0] : fromRgba(rgba));
     show();
   };
-  const channelLeaf = (i) => ({ ...leaf, kind: 'number', ...(i === 3 ? { min: leaf.min ?? 0, max: leaf.max ?? 1 } : {}) });
+  // The contract's channel bounds bound the sliders when they make a usable travel;
+  // guard bounds far apart (a ±1e30 overflow guard) leave the soft span.
+  const bounded = leaf.min !== undefined && leaf.max !== undefined && leaf.max - leaf.min <= kMaxColorBoundsSpan;
+  const channelLeaf = (i) => ({ ...leaf, kind: 'number', ...(bounded ? {} : { min: undefined, max: undefined }),
+    ...(i === 3 ? { min: bounded ? leaf.min : 0, max: bounded ? leaf.max : 1 } : {}) });
   const row = (text, pair) => h('div.component-row', {}, h('label.component', { for: pair.number.id }, text), pair.element);
   function render() {
     const rgba = current();

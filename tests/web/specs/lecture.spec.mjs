@@ -76,9 +76,11 @@ test('every colour has a slider per channel with the contract\'s range, and the 
   const diffuse = field(page, '/objects/0/material/diffuse');
   await expect(diffuse.locator('input[type=range]')).toHaveCount(4);
   await expect(diffuse.locator('input[type=number]')).toHaveCount(4);
-  // A material's channels travel the contract's range, or [0, 1] (what GL's clamp shows) where it sets none.
-  expect(await diffuse.locator('input[type=range]').first().getAttribute('min')).toBe(String(items.minimum ?? 0));
-  expect(await diffuse.locator('input[type=range]').first().getAttribute('max')).toBe(String(items.maximum ?? 1));
+  // A material's channels travel the contract's range, or [0, 1] (what GL's clamp shows) where it
+  // sets none (or only an overflow guard, bounds more than 4 apart).
+  const bounded = items.minimum !== undefined && items.maximum !== undefined && items.maximum - items.minimum <= 4;
+  expect(await diffuse.locator('input[type=range]').first().getAttribute('min')).toBe(String(bounded ? items.minimum : 0));
+  expect(await diffuse.locator('input[type=range]').first().getAttribute('max')).toBe(String(bounded ? items.maximum : 1));
   // A light's colours may exceed 1: their sliders go further.
   expect(Number(await slider(page, '/lights/0/diffuse').getAttribute('max'))).toBeGreaterThan(1);
   // Every colour field on the page has its channel sliders.
