@@ -1,11 +1,17 @@
 #include "renderer/compare.h"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <cstring>
+#include <memory>
 #include <string>
+#include <type_traits>
 
 #include "renderer/error.h"
 
@@ -13,79 +19,197 @@ namespace glint {
 namespace {
 
 constexpr double kLevels = 255;  // one 8-bit level is 1/255
+constexpr int kCompared = 3;     // R, G, B
+constexpr double kThresholds[] = {1, 2, 8};
+// "Exceeds N levels" means more than N by a thousandth of a level, so that an
+// 8-bit difference of exactly N decoded as floats (N/255 after rounding)
+// never counts.
+constexpr double kThresholdMargin = 1e-3;
+// The heat map's full scale, and its colour table's steps: 1/255 of a level,
+// so that every 8-bit error (a whole number of levels) is a step exactly.
+constexpr double kHeatFullScale = 16;
+constexpr int kHeatSteps = static_cast<int>(kHeatFullScale * kLevels);
+// Rows decoded at a time: a strip of a 4096-wide float RGBA image is 2 MiB.
+constexpr int kStripRows = 32;
 
-// A level count as a threshold in OIIO's float units. "Exceeds N levels"
-// means more than N by a thousandth of a level, so that an 8-bit difference
-// of exactly N (N/255 after float rounding) never counts.
-float threshold(double levels) { return static_cast<float>((levels + 1e-3) / kLevels); }
+// Levels rounded to 1e-4 of a level: float images carry ~6e-8 relative error
+// (51/255 reads back as 51.000005), and 8-bit inputs must give integers.
+double rounded(double levels) { return std::round(levels * 1e4) / 1e4; }
 
-void check_same_shape(const DecodedImage& a, const DecodedImage& b) {
-  if (a.width != b.width || a.height != b.height || a.channels != b.channels)
-    throw Error("compare: images differ in shape: " + std::to_string(a.width) + "x" + std::to_string(a.height) + "x" +
-                std::to_string(a.channels) + " and " + std::to_string(b.width) + "x" + std::to_string(b.height) + "x" +
-                std::to_string(b.channels));
-  if (a.width <= 0 || a.height <= 0 || a.channels <= 0) throw Error("compare: empty image");
+// OIIO's "inferno" map sampled at every step, as 8-bit RGB.
+const std::vector<std::uint8_t>& inferno_table() {
+  static const std::vector<std::uint8_t> table = [] {
+    OIIO::ImageBuf ramp(OIIO::ImageSpec(kHeatSteps + 1, 1, 1, OIIO::TypeDesc::FLOAT));
+    for (int i = 0; i <= kHeatSteps; ++i) {
+      const float value = static_cast<float>(i) / kHeatSteps;
+      ramp.setpixel(i, 0, &value, 1);
+    }
+    const OIIO::ImageBuf colours = OIIO::ImageBufAlgo::color_map(ramp, 0, "inferno");
+    std::vector<std::uint8_t> rgb(3 * static_cast<std::size_t>(kHeatSteps + 1));
+    if (colours.has_error() || colours.nchannels() != 3 ||
+        !colours.get_pixels(colours.roi(), OIIO::TypeDesc::UINT8, rgb.data()))
+      throw Error("compare: heat map colours: " + colours.geterror());
+    return rgb;
+  }();
+  return table;
 }
 
-OIIO::ImageBuf to_buffer(const DecodedImage& image) {
-  OIIO::ImageBuf buffer(OIIO::ImageSpec(image.width, image.height, image.channels, OIIO::TypeDesc::FLOAT));
-  if (!buffer.set_pixels(buffer.roi(), OIIO::TypeDesc::FLOAT, image.pixels.data()))
-    throw Error("compare: " + buffer.geterror());
-  return buffer;
+// The one definition of image error, accumulated a row at a time.
+class ErrorSum {
+ public:
+  // `channels` samples a pixel, of which the first (up to) three count.
+  ErrorSum(int width, int height, int channels)
+      : width_(width), height_(height), channels_(channels), compared_(std::min(channels, kCompared)) {}
+
+  // Row y of both images, samples times to_levels in 8-bit levels. heat_rgb,
+  // when given, receives the row of the heat map.
+  template <class T>
+  void add_row(int y, const T* a, const T* b, double to_levels, std::uint8_t* heat_rgb) {
+    for (int x = 0; x < width_; ++x, a += channels_, b += channels_) {
+      double largest = 0;
+      for (int c = 0; c < compared_; ++c) {
+        const double error = std::abs(static_cast<double>(a[c]) - static_cast<double>(b[c])) * to_levels;
+        sum_ += error;
+        sum_squares_ += error * error;
+        largest = std::max(largest, error);
+      }
+      for (int t = 0; t < 3; ++t) over_[t] += largest > kThresholds[t] + kThresholdMargin;
+      if (largest > max_) {
+        max_ = largest;
+        worst_ = WorstPixel{x, y, levels(a, to_levels), levels(b, to_levels)};
+      }
+      if (heat_rgb != nullptr) {
+        const double step = std::min(std::round(largest * kHeatSteps / kHeatFullScale), double{kHeatSteps});
+        std::memcpy(heat_rgb + 3 * x, &inferno_table()[3 * static_cast<std::size_t>(step)], 3);
+      }
+    }
+  }
+
+  ImageComparison result() const {
+    const double pixels = static_cast<double>(width_) * height_;
+    ImageComparison out;
+    out.width = width_;
+    out.height = height_;
+    out.max_error = rounded(max_);
+    out.mean_error = sum_ / (pixels * compared_);
+    out.rmse = std::sqrt(sum_squares_ / (pixels * compared_));
+    out.fraction_over_1 = static_cast<double>(over_[0]) / pixels;
+    out.fraction_over_2 = static_cast<double>(over_[1]) / pixels;
+    out.fraction_over_8 = static_cast<double>(over_[2]) / pixels;
+    if (max_ > 0) out.psnr = 20 * std::log10(kLevels / out.rmse);
+    out.worst = worst_;
+    return out;
+  }
+
+
+ private:
+  template <class T>
+  std::array<double, 4> levels(const T* pixel, double to_levels) const {
+    std::array<double, 4> out{};
+    for (int c = 0; c < std::min(channels_, 4); ++c) out[c] = rounded(static_cast<double>(pixel[c]) * to_levels);
+    return out;
+  }
+
+  int width_, height_, channels_, compared_;
+  double sum_ = 0, sum_squares_ = 0, max_ = 0;
+  std::int64_t over_[3] = {0, 0, 0};
+  std::optional<WorstPixel> worst_;
+};
+
+void check_same_shape(int aw, int ah, int ac, int bw, int bh, int bc) {
+  if (aw != bw || ah != bh || ac != bc)
+    throw Error("compare: images differ in shape: " + std::to_string(aw) + "x" + std::to_string(ah) + "x" +
+                std::to_string(ac) + " and " + std::to_string(bw) + "x" + std::to_string(bh) + "x" +
+                std::to_string(bc));
+  if (aw <= 0 || ah <= 0 || ac <= 0) throw Error("compare: empty image");
 }
 
-OIIO::ImageBufAlgo::CompareResults compare(const OIIO::ImageBuf& a, const OIIO::ImageBuf& b, double fail_levels,
-                                           double warn_levels) {
-  OIIO::ImageBufAlgo::CompareResults result =
-      OIIO::ImageBufAlgo::compare(a, b, threshold(fail_levels), threshold(warn_levels));
-  // OIIO 2.4 also sets result.error when pixels exceed the failure
-  // threshold, which is data here, not a fault: only a buffer error throws.
-  if (a.has_error() || b.has_error()) throw Error("compare: " + a.geterror() + b.geterror());
-  return result;
-}
+// An encoded image opened for reading a few rows at a time.
+class Decoder {
+ public:
+  explicit Decoder(const std::vector<std::uint8_t>& bytes) : source_(bytes.data(), bytes.size()) {
+    const bool png = bytes.size() >= 4 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0;
+    const char* name = png ? "image.png" : "image.exr";
+    input_ = OIIO::ImageInput::open(name, nullptr, &source_);
+    if (!input_) throw Error(std::string("OpenImageIO: cannot decode ") + name + ": " + OIIO::geterror());
+  }
+  const OIIO::ImageSpec& spec() const { return input_->spec(); }
+  void read(int y_begin, int y_end, OIIO::TypeDesc type, void* out) {
+    if (!input_->read_scanlines(0, 0, y_begin, y_end, 0, 0, spec().nchannels, type, out))
+      throw Error("OpenImageIO: reading rows " + std::to_string(y_begin) + ".." + std::to_string(y_end) +
+                  " failed: " + input_->geterror());
+  }
 
-// A float in [0,1] as 8-bit levels, rounded to 1e-4 of a level: float
-// images carry ~6e-8 relative error (51/255 reads back as 51.000005), and
-// 8-bit inputs must give integers.
-double rounded_levels(double value) { return std::round(value * kLevels * 1e4) / 1e4; }
+ private:
+  OIIO::Filesystem::IOMemReader source_;
+  std::unique_ptr<OIIO::ImageInput> input_;
+};
 
-std::array<double, 4> pixel_levels(const OIIO::ImageBuf& buffer, int x, int y) {
-  float values[4] = {0, 0, 0, 0};
-  buffer.getpixel(x, y, 0, values, std::min(4, buffer.nchannels()));
-  std::array<double, 4> levels{};
-  for (int c = 0; c < 4; ++c) levels[c] = rounded_levels(values[c]);
-  return levels;
+// The heat map as an 8-bit RGB PNG, written through OIIO a strip at a time.
+class HeatmapWriter {
+ public:
+  HeatmapWriter(int width, int height, std::vector<std::uint8_t>& png) : sink_(png) {
+    OIIO::ImageSpec spec(width, height, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("png:compressionLevel", EncodeOptions::kDefaultPngCompression);
+    output_ = OIIO::ImageOutput::create("heatmap.png");
+    if (!output_ || !output_->set_ioproxy(&sink_) || !output_->open("heatmap.png", spec))
+      throw Error("OpenImageIO: heat map PNG: " + (output_ ? output_->geterror() : OIIO::geterror()));
+  }
+  void write(int y_begin, int y_end, const std::uint8_t* rows) {
+    if (!output_->write_scanlines(y_begin, y_end, 0, OIIO::TypeDesc::UINT8, rows))
+      throw Error("OpenImageIO: heat map PNG: " + output_->geterror());
+  }
+  void close() {
+    if (!output_->close()) throw Error("OpenImageIO: heat map PNG: " + output_->geterror());
+  }
+
+ private:
+  OIIO::Filesystem::IOVecOutput sink_;
+  std::unique_ptr<OIIO::ImageOutput> output_;
+};
+
+template <class T>
+void compare_strips(Decoder& a, Decoder& b, ErrorSum& sum, HeatmapWriter* heat) {
+  const int width = a.spec().width, height = a.spec().height, channels = a.spec().nchannels;
+  const OIIO::TypeDesc type = std::is_same_v<T, float> ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
+  const double to_levels = std::is_same_v<T, float> ? kLevels : 1;
+  const std::size_t row_samples = static_cast<std::size_t>(width) * channels;
+  std::vector<T> strip_a(row_samples * kStripRows), strip_b(row_samples * kStripRows);
+  std::vector<std::uint8_t> heat_rows(heat ? static_cast<std::size_t>(width) * 3 * kStripRows : 0);
+  for (int y_begin = 0; y_begin < height; y_begin += kStripRows) {
+    const int y_end = std::min(height, y_begin + kStripRows);
+    a.read(y_begin, y_end, type, strip_a.data());
+    b.read(y_begin, y_end, type, strip_b.data());
+    for (int y = y_begin; y < y_end; ++y) {
+      const std::size_t row = static_cast<std::size_t>(y - y_begin);
+      sum.add_row(y, &strip_a[row * row_samples], &strip_b[row * row_samples], to_levels,
+                  heat ? &heat_rows[row * width * 3] : nullptr);
+    }
+    if (heat) heat->write(y_begin, y_end, heat_rows.data());
+  }
 }
 
 }  // namespace
 
 ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b) {
-  check_same_shape(a, b);
-  OIIO::ImageBuf buffer_a = to_buffer(a), buffer_b = to_buffer(b);
-  // nfail and nwarn count pixels with any channel over the threshold.
-  OIIO::ImageBufAlgo::CompareResults over_1_2 = compare(buffer_a, buffer_b, 1, 2);
-  OIIO::ImageBufAlgo::CompareResults over_8 = compare(buffer_a, buffer_b, 8, 8);
-  const double pixels = static_cast<double>(a.width) * a.height;
+  check_same_shape(a.width, a.height, a.channels, b.width, b.height, b.channels);
+  ErrorSum sum(a.width, a.height, a.channels);
+  const std::size_t row_samples = static_cast<std::size_t>(a.width) * a.channels;
+  for (int y = 0; y < a.height; ++y)
+    sum.add_row(y, &a.pixels[y * row_samples], &b.pixels[y * row_samples], kLevels, nullptr);
+  return sum.result();
+}
 
-  ImageComparison result;
-  result.width = a.width;
-  result.height = a.height;
-  result.max_error = rounded_levels(over_1_2.maxerror);
-  result.mean_error = over_1_2.meanerror * kLevels;
-  result.rmse = over_1_2.rms_error * kLevels;
-  result.fraction_over_1 = static_cast<double>(over_1_2.nfail) / pixels;
-  result.fraction_over_2 = static_cast<double>(over_1_2.nwarn) / pixels;
-  result.fraction_over_8 = static_cast<double>(over_8.nfail) / pixels;
-  if (over_1_2.maxerror > 0) {
-    result.psnr = 20 * std::log10(kLevels / result.rmse);
-    WorstPixel worst;
-    worst.x = over_1_2.maxx;
-    worst.y = over_1_2.maxy;
-    worst.a = pixel_levels(buffer_a, worst.x, worst.y);
-    worst.b = pixel_levels(buffer_b, worst.x, worst.y);
-    result.worst = worst;
-  }
-  return result;
+ImageComparison compare_images(const Image& a, const Image& b) {
+  for (const Image* image : {&a, &b})
+    if (image->rgba8.size() != static_cast<std::size_t>(image->width) * image->height * 4)
+      throw Error("compare: not an 8-bit RGBA image");
+  check_same_shape(a.width, a.height, 4, b.width, b.height, 4);
+  ErrorSum sum(a.width, a.height, 4);
+  const std::size_t row_bytes = static_cast<std::size_t>(a.width) * 4;
+  for (int y = 0; y < a.height; ++y)
+    sum.add_row(y, &a.rgba8[y * row_bytes], &b.rgba8[y * row_bytes], 1, nullptr);
+  return sum.result();
 }
 
 DecodedImage decoded_channels(const Image& image, int channels) {
@@ -99,31 +223,27 @@ DecodedImage decoded_channels(const Image& image, int channels) {
   return out;
 }
 
-Image error_heatmap(const DecodedImage& a, const DecodedImage& b, double full_scale_levels) {
-  check_same_shape(a, b);
-  namespace Algo = OIIO::ImageBufAlgo;
-  OIIO::ImageBuf difference = Algo::absdiff(to_buffer(a), to_buffer(b));
-  OIIO::ImageBuf largest = Algo::maxchan(difference);
-  OIIO::ImageBuf scaled = Algo::clamp(Algo::mul(largest, static_cast<float>(kLevels / full_scale_levels)), 0.0f, 1.0f);
-  OIIO::ImageBuf colours = Algo::color_map(scaled, 0, "inferno");
-  if (colours.has_error() || colours.nchannels() != 3)
-    throw Error("compare: heat map: " + colours.geterror());
+ImageShape encoded_shape(const std::vector<std::uint8_t>& bytes) {
+  const Decoder decoder(bytes);
+  return {decoder.spec().width, decoder.spec().height, decoder.spec().nchannels};
+}
 
-  Image heatmap;
-  heatmap.width = a.width;
-  heatmap.height = a.height;
-  heatmap.format = ImageFormat::png;
-  std::vector<std::uint8_t> rgb(static_cast<std::size_t>(a.width) * a.height * 3);
-  if (!colours.get_pixels(colours.roi(), OIIO::TypeDesc::UINT8, rgb.data()))
-    throw Error("compare: heat map: " + colours.geterror());
-  heatmap.rgba8.resize(static_cast<std::size_t>(a.width) * a.height * 4);
-  for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) {
-    heatmap.rgba8[4 * i] = rgb[3 * i];
-    heatmap.rgba8[4 * i + 1] = rgb[3 * i + 1];
-    heatmap.rgba8[4 * i + 2] = rgb[3 * i + 2];
-    heatmap.rgba8[4 * i + 3] = 255;
-  }
-  return heatmap;
+EncodedComparison compare_encoded(const std::vector<std::uint8_t>& a_bytes, const std::vector<std::uint8_t>& b_bytes,
+                                  bool heatmap) {
+  Decoder a(a_bytes), b(b_bytes);
+  const OIIO::ImageSpec &sa = a.spec(), &sb = b.spec();
+  check_same_shape(sa.width, sa.height, sa.nchannels, sb.width, sb.height, sb.nchannels);
+  EncodedComparison out;
+  std::optional<HeatmapWriter> heat;
+  if (heatmap) heat.emplace(sa.width, sa.height, out.heatmap_png);
+  ErrorSum sum(sa.width, sa.height, sa.nchannels);
+  if (sa.format == OIIO::TypeDesc::UINT8 && sb.format == OIIO::TypeDesc::UINT8)
+    compare_strips<std::uint8_t>(a, b, sum, heat ? &*heat : nullptr);
+  else
+    compare_strips<float>(a, b, sum, heat ? &*heat : nullptr);
+  if (heat) heat->close();
+  out.metrics = sum.result();
+  return out;
 }
 
 }  // namespace glint

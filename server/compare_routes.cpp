@@ -1,12 +1,18 @@
 // POST /v1/compare: {"a": <scene>, "b": <scene> | "reference", "heatmap": false}
 // -> the error metrics of b against a in 8-bit units (renderer/compare.h).
-// Both scenes are validated here, rendered as two jobs of the worker pool (or
-// found in the cache), decoded and compared in this process.
+// Both scenes are validated here (with the scene validator's helpers),
+// rendered as two jobs of the worker pool (or found in the cache), and
+// compared in this process strip by strip as they are decoded, so that no
+// decoded image is ever held whole.
+#include <array>
 #include <future>
+#include <span>
 #include <string>
 
 #include "api/canonical.h"
 #include "api/parse.h"
+#include "api/parse_internal.h"
+#include "api/schema.h"
 #include "renderer/clock.h"
 #include "renderer/compare.h"
 #include "renderer/error.h"
@@ -21,10 +27,11 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-std::string base64(const std::vector<std::uint8_t>& bytes) {
+// Appends bytes to text as base64 (RFC 4648), in place: the heat map goes
+// straight into the response body.
+void append_base64(const std::vector<std::uint8_t>& bytes, std::string& text) {
   static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string text;
-  text.reserve((bytes.size() + 2) / 3 * 4);
+  text.reserve(text.size() + (bytes.size() + 2) / 3 * 4);
   for (std::size_t i = 0; i < bytes.size(); i += 3) {
     std::uint32_t group = std::uint32_t{bytes[i]} << 16;
     if (i + 1 < bytes.size()) group |= std::uint32_t{bytes[i + 1]} << 8;
@@ -34,8 +41,25 @@ std::string base64(const std::vector<std::uint8_t>& bytes) {
     text += i + 1 < bytes.size() ? kAlphabet[group >> 6 & 63] : '=';
     text += i + 2 < bytes.size() ? kAlphabet[group & 63] : '=';
   }
-  return text;
 }
+
+// The request's one plain field; "a" and "b" are read by hand (custom).
+struct CompareOptions {
+  bool heatmap = false;
+};
+
+// The keys of a compare request, read by the scene validator's own helpers
+// (api/parse_internal.h): unknown keys, wrong types and the problem cap are
+// reported exactly as in a scene.
+constexpr std::array<Field<CompareOptions>, 3> kCompareFields = {{
+    {{.name = "a", .type = ValueType::object, .description = "the scene", .custom = true}},
+    {{.name = "b",
+      .type = ValueType::object,
+      .description = "a second scene, or \"reference\" for a drawn by the reference renderer",
+      .custom = true}},
+    {{.name = "heatmap", .type = ValueType::boolean, .description = "also answer the error heat map"},
+     &CompareOptions::heatmap},
+}};
 
 // A validated compare request: the two scenes and whether a heat map is wanted.
 struct CompareRequest {
@@ -44,60 +68,64 @@ struct CompareRequest {
   std::vector<Problem> problems;
 };
 
-void parse_side(const Json& document, const char* side, const Limits& limits, std::optional<Scene>& scene,
-                std::vector<Problem>& problems) {
-  ParseResult parsed = parse_scene(document, limits);
-  for (Problem& problem : parsed.problems) {
-    problem.pointer = std::string("/") + side + problem.pointer;
-    problems.push_back(std::move(problem));
-  }
-  scene = std::move(parsed.scene);
+// One side's scene, its problems reported under its pointer ("/a/width").
+std::optional<Scene> read_side(parsing::Context& ctx, const std::string& pointer, const Json& value) {
+  ParseResult parsed = parse_scene(value, ctx.limits());
+  for (Problem& problem : parsed.problems) ctx.report(pointer + problem.pointer, problem.code, std::move(problem.message));
+  return std::move(parsed.scene);
+}
+
+void check_sizes(parsing::Context& ctx, const Scene& a, const Scene& b) {
+  if (a.width == b.width && a.height == b.height) return;
+  const std::string message = "expected b of a's size " + std::to_string(a.width) + "x" + std::to_string(a.height) +
+                              ", got " + std::to_string(b.width) + "x" + std::to_string(b.height);
+  if (a.width != b.width) ctx.report("/b/width", "size_mismatch", message);
+  if (a.height != b.height) ctx.report("/b/height", "size_mismatch", message);
 }
 
 CompareRequest validate(const Json& body, const Limits& limits) {
   CompareRequest request;
-  auto problem = [&](std::string pointer, std::string code, std::string message) {
-    request.problems.push_back({std::move(pointer), std::move(code), std::move(message)});
-  };
-  if (!body.is_object()) {
-    problem("", "wrong_type", "expected an object {\"a\": scene, \"b\": scene or \"reference\", \"heatmap\": bool}");
-    return request;
+  parsing::Context ctx(limits, request.problems);
+  if (!parsing::expect_object(ctx, "", body)) return request;
+  CompareOptions options;
+  bool b_is_reference = false;
+  const std::vector<std::string_view> present = parsing::read_fields(
+      ctx, "", body, std::span<const Field<CompareOptions>>(kCompareFields), options,
+      [&](const Field<CompareOptions>& field, const Json& value, const std::string& pointer) {
+        if (field.spec.name == "a") {
+          request.a = read_side(ctx, pointer, value);
+        } else if (value.is_object()) {
+          request.b = read_side(ctx, pointer, value);
+        } else if (value == "reference") {
+          b_is_reference = true;
+        } else if (value.is_string()) {
+          ctx.report(pointer, "invalid_value",
+                     "expected a scene or \"reference\", got " + parsing::describe(value));
+        } else {
+          parsing::report_wrong_type(ctx, pointer, "a scene (object) or \"reference\"", value);
+        }
+      });
+  request.heatmap = options.heatmap;
+  if (!parsing::contains(present, "a"))
+    ctx.report("/a", "missing_field", "expected a scene (required), got nothing");
+  if (!parsing::contains(present, "b"))
+    ctx.report("/b", "missing_field", "expected a scene or \"reference\" (required), got nothing");
+  if (b_is_reference && request.a) {  // a as it was validated, drawn by the reference renderer
+    request.b = *request.a;
+    request.b->renderer = RendererKind::reference;
   }
-  for (const auto& item : body.items())
-    if (item.key() != "a" && item.key() != "b" && item.key() != "heatmap")
-      problem("/" + item.key(), "unknown_field", "unknown field \"" + item.key() + "\"; expected a, b, heatmap");
-  if (!body.contains("a")) problem("/a", "missing_field", "a scene is required");
-  else parse_side(body["a"], "a", limits, request.a, request.problems);
-  if (!body.contains("b")) {
-    problem("/b", "missing_field", "a scene, or \"reference\" for a rendered by the reference renderer, is required");
-  } else if (body["b"].is_string()) {
-    if (body["b"] != "reference") {
-      problem("/b", "invalid_value", "expected a scene or \"reference\", got \"" + body["b"].get<std::string>() + "\"");
-    } else if (request.a) {  // a as it was validated, drawn by the reference renderer
-      request.b = *request.a;
-      request.b->renderer = RendererKind::reference;
-    }
-  } else {
-    parse_side(body["b"], "b", limits, request.b, request.problems);
-  }
-  if (body.contains("heatmap")) {
-    if (body["heatmap"].is_boolean()) request.heatmap = body["heatmap"].get<bool>();
-    else problem("/heatmap", "wrong_type", "expected true or false");
-  }
-  if (request.problems.empty() && request.a && request.b &&
-      (request.a->width != request.b->width || request.a->height != request.b->height)) {
-    std::string message = "a is " + std::to_string(request.a->width) + "x" + std::to_string(request.a->height) +
-                          ", b is " + std::to_string(request.b->width) + "x" + std::to_string(request.b->height) +
-                          "; both must be one size";
-    if (request.a->width != request.b->width) problem("/b/width", "size_mismatch", message);
-    if (request.a->height != request.b->height) problem("/b/height", "size_mismatch", message);
-  }
+  if (request.problems.empty() && request.a && request.b) check_sizes(ctx, *request.a, *request.b);
   return request;
 }
 
+// 422 size_mismatch or channel_mismatch where that is the one kind of
+// problem, else as a scene's problems (invalid_scene, or malformed_json).
 ProblemDetails problem_for_request(const std::vector<Problem>& problems) {
-  if (problems.front().code == "size_mismatch") {
-    ProblemDetails details = make_problem(422, "size_mismatch", "Images differ in size", problems.front().message);
+  const std::string& code = problems.front().code;
+  if (code == "size_mismatch" || code == "channel_mismatch") {
+    ProblemDetails details = make_problem(
+        422, code, code == "size_mismatch" ? "Images differ in size" : "Images differ in channels",
+        problems.front().message);
     details.errors = problems;
     return details;
   }
@@ -155,8 +183,8 @@ class CompareRoute {
     Clock::time_point deadline = context.start + std::chrono::milliseconds(service_.options.deadline_ms);
     auto obtain = [this, deadline](const Scene& scene) {
       std::string canonical = canonical_text(scene);
-      std::string etag = image_etag(canonical);
-      return obtain_image(service_, etag, std::move(canonical), scene.format, deadline);
+      std::string etag = image_etag(canonical, service_.renderer_identity());
+      return obtain_image(service_, etag, std::move(canonical), scene, deadline);
     };
     // Two jobs at once: b on a helper thread (it may be the slow reference render).
     std::future<SceneImage> b_job = std::async(std::launch::async, obtain, std::cref(*request.b));
@@ -169,19 +197,28 @@ class CompareRoute {
     for (const SceneImage* side : {&a, &b})
       if (!side->image) return send_problem(res, problem_for_outcome(side->outcome, service_.options.deadline_ms));
 
-    DecodedImage decoded_a = decode_image(a.image->bytes), decoded_b = decode_image(b.image->bytes);
-    if (decoded_a.channels != decoded_b.channels) {
-      std::string message = "a decodes to " + std::to_string(decoded_a.channels) + " channels, b to " +
-                            std::to_string(decoded_b.channels) + "; use one format for both";
-      return send_problem(res, problem_for_request({{"/b/format", "size_mismatch", message}}));
-    }
-    Json response = metrics_json(compare_images(decoded_a, decoded_b));
+    const ImageShape shape_a = encoded_shape(a.image->bytes), shape_b = encoded_shape(b.image->bytes);
+    if (shape_a.channels != shape_b.channels)
+      return send_problem(res, problem_for_request({{"/b/format", "channel_mismatch",
+                                                     "expected b with a's " + std::to_string(shape_a.channels) +
+                                                         " channels, got " + std::to_string(shape_b.channels) +
+                                                         "; use one format for both"}}));
+    EncodedComparison comparison = compare_encoded(a.image->bytes, b.image->bytes, request.heatmap);
+    Json response = metrics_json(comparison.metrics);
     response["a"] = {{"triangles", a.image->triangles}};
     response["b"] = {{"triangles", b.image->triangles}};
-    if (request.heatmap) response["heatmap"] = base64(encode_image(error_heatmap(decoded_a, decoded_b)));
+    std::string answer = response.dump();
+    if (request.heatmap) {  // appended in place: the heat map's base64 is the bulk of the body
+      answer.pop_back();    // the object's closing brace
+      answer += ",\"heatmap\":\"";
+      append_base64(comparison.heatmap_png, answer);
+      answer += "\"}";
+      comparison.heatmap_png = {};
+    }
     res.status = 200;
     res.set_header("Cache-Control", "no-store");
-    res.set_content(response.dump(), "application/json");
+    res.set_header("Content-Type", "application/json");
+    res.body = std::move(answer);
   }
 
  private:

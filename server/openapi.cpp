@@ -1,5 +1,6 @@
 #include "server/openapi.h"
 
+#include "api/presets.h"
 #include "api/schema.h"
 #include "server/version.h"
 
@@ -22,10 +23,45 @@ Json timing_headers() {
                             {"schema", {{"type", "string"}}}}}};
 }
 
-Json json_response(const char* description, Json schema) {
+Json json_response(const char* description, Json schema, Json example = nullptr) {
+  Json media = {{"schema", std::move(schema)}};
+  if (!example.is_null()) media["example"] = std::move(example);
   return {{"description", description},
           {"headers", timing_headers()},
-          {"content", {{"application/json", {{"schema", std::move(schema)}}}}}};
+          {"content", {{"application/json", std::move(media)}}}};
+}
+
+// The examples: every operation's request (tests/server/openapi_examples_test
+// sends each to a real server and expects a 2xx), small enough to be quick.
+Json example_scene(double shininess = 40) {
+  Json scene = Json::parse(R"({"width": 128, "height": 96, "lights": [{"position": [1, 2, 3, 0], "specular": 1}],
+    "objects": [{"shape": "sphere", "material": {"color": [0.8, 0.3, 0.2], "specular": 1}}]})");
+  scene["objects"][0]["material"]["shininess"] = shininess;
+  return scene;
+}
+
+Json example(const char* summary, Json value) { return {{"summary", summary}, {"value", std::move(value)}}; }
+
+Json scene_examples() {
+  Json phong = example_scene();
+  phong["shadeModel"] = "phong";
+  phong["format"] = "exr";
+  return {{"sphere", example("A lit sphere, 128x96 PNG", example_scene())},
+          {"phongExr", example("The same, shaded per pixel, as a float EXR", phong)}};
+}
+
+Json compare_examples() {
+  return {{"reference", example("GL against the reference renderer", {{"a", example_scene()}, {"b", "reference"}})},
+          {"heatmap", example("Two shininesses, with the heat map",
+                              {{"a", example_scene(40)}, {"b", example_scene(10)}, {"heatmap", true}})}};
+}
+
+// Representative numbers (of the "heatmap" request, heat map left out).
+Json comparison_example() {
+  return Json::parse(R"({"width": 128, "height": 96, "maxError": 96, "meanError": 1.9, "rmse": 7.4, "psnr": 30.7,
+    "fractionOver1": 0.08, "fractionOver2": 0.07, "fractionOver8": 0.05,
+    "worstPixel": {"x": 70, "y": 37, "a": [255, 210, 190, 255], "b": [204, 114, 81, 255]},
+    "a": {"triangles": 960}, "b": {"triangles": 960}})");
 }
 
 Json image_responses() {
@@ -56,13 +92,22 @@ Json paths() {
       {"post", {{"operationId", "renderScene"},
                 {"summary", "Render a scene"},
                 {"parameters", {if_none_match}},
-                {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", ref("Scene")}}}}}}},
+                {"requestBody", {{"required", true},
+                                 {"content", {{"application/json", {{"schema", ref("Scene")}, {"examples", scene_examples()}}}}}}},
                 {"responses", image_responses()}}},
       {"get", {{"operationId", "renderSceneQuery"},
                {"summary", "Render a scene given in the query string (for <img src> and bare curl)"},
-               {"parameters", {{{"name", "scene"}, {"in", "query"}, {"required", true},
+               {"description", "Exactly one of scene and preset; width and height override the scene's."},
+               {"parameters", {{{"name", "scene"}, {"in", "query"}, {"required", false},
                                 {"description", "the scene JSON, URL-encoded"},
-                                {"content", {{"application/json", {{"schema", ref("Scene")}}}}}},
+                                {"content", {{"application/json", {{"schema", ref("Scene")}, {"examples", scene_examples()}}}}}},
+                               {{"name", "preset"}, {"in", "query"}, {"required", false},
+                                {"description", "a preset's name (GET /v1/presets lists them)"},
+                                {"schema", {{"type", "string"}}}},
+                               {{"name", "width"}, {"in", "query"}, {"required", false},
+                                {"description", "overrides the scene's width"}, {"schema", {{"type", "integer"}}}},
+                               {{"name", "height"}, {"in", "query"}, {"required", false},
+                                {"description", "overrides the scene's height"}, {"schema", {{"type", "integer"}}}},
                                if_none_match}},
                {"responses", image_responses()}}}};
   paths["/v1/compare"] = {
@@ -70,17 +115,24 @@ Json paths() {
        {{"operationId", "compareScenes"},
         {"summary", "Render two scenes (or a scene and its reference rendering) and measure their difference"},
         {"description",
-         "Both scenes are validated, rendered (or found in the cache) and decoded; the metrics are in 8-bit "
-         "units (one level is 1/255) over the four channels RGBA, computed with OpenImageIO's ImageBufAlgo. "
-         "\"b\": \"reference\" means scene a with \"renderer\": \"reference\". Both must have one size."},
-        {"requestBody", {{"required", true}, {"content", {{"application/json", {{"schema", ref("CompareRequest")}}}}}}},
+         "Both scenes are validated, rendered (or found in the cache) and compared as they are decoded; the "
+         "metrics are in 8-bit units (one level is 1/255) over R, G and B (alpha never counts), as OpenImageIO's "
+         "idiff and the web page report them. \"b\": \"reference\" means scene a with \"renderer\": "
+         "\"reference\". Both must have one size; their formats may differ (compared as floats then)."},
+        {"requestBody", {{"required", true},
+                         {"content", {{"application/json", {{"schema", ref("CompareRequest")},
+                                                            {"examples", compare_examples()}}}}}}},
         {"responses",
-         {{"200", json_response("the metrics (and the heat map when asked for)", ref("Comparison"))},
+         {{"200", json_response("the metrics (and the heat map when asked for)", ref("Comparison"),
+                                comparison_example())},
           {"400", problem_response("malformed JSON (with line and column)")},
           {"413", problem_response("the body is over --max-body")},
           {"415", problem_response("the body is not application/json")},
-          {"422", problem_response("a scene breaks the contract (pointers under /a and /b), an unknown field, "
-                                   "or the sizes differ (code size_mismatch, pointer /b/width or /b/height)")},
+          {"422", problem_response("invalid_scene: a scene breaks the contract (pointers under /a and /b) or "
+                                   "a member is missing, unknown or of the wrong type, each problem worded as "
+                                   "a scene's; size_mismatch: the sizes differ (pointer /b/width or "
+                                   "/b/height); channel_mismatch: the images decode to different channel "
+                                   "counts (pointer /b/format)")},
           {"500", problem_response("an internal fault, such as a render worker crash")},
           {"503", response_ref("Unavailable")}}}}}};
   paths["/v1/presets"] = get_operation(
@@ -89,15 +141,19 @@ Json paths() {
   paths["/v1/presets/{name}"] = get_operation(
       "getPreset", "A preset's scene JSON",
       {{"200", json_response("the scene", ref("Scene"))}, {"404", problem_response("no preset of that name")}});
-  paths["/v1/presets/{name}"]["get"]["parameters"] = {
-      {{"name", "name"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}}}};
+  paths["/v1/presets/{name}"]["get"]["parameters"] = {{{"name", "name"},
+                                                       {"in", "path"},
+                                                       {"required", true},
+                                                       {"schema", {{"type", "string"}}},
+                                                       {"example", list_presets().front().name}}};
   paths["/v1/info"] = get_operation(
       "getInfo", "EGL platform, GL strings and the limits in force",
       {{"200", json_response("as `glint info --json`, plus the server's settings", {{"type", "object"}})}});
   paths["/healthz"] = get_operation("health", "The process is alive",
-                                    {{"200", json_response("alive", {{"type", "object"}})}});
+                                    {{"200", json_response("alive", {{"type", "object"}}, {{"status", "ok"}})}});
   paths["/readyz"] = get_operation("ready", "Every render worker is up",
-                                   {{"200", json_response("ready", {{"type", "object"}})},
+                                   {{"200", json_response("ready", {{"type", "object"}},
+                                                          {{"status", "ready"}, {"workers", 2}, {"workersReady", 2}})},
                                     {"503", response_ref("Unavailable")}});
   paths["/metrics"] = get_operation(
       "metrics", "Prometheus text format",
@@ -120,7 +176,7 @@ void compare_schemas(Json& schemas) {
        {{"a", ref("Scene")},
         {"b", {{"oneOf", {ref("Scene"), {{"const", "reference"}, {"description", "a, rendered by the reference renderer"}}}}}},
         {"heatmap", {{"type", "boolean"}, {"default", false},
-                     {"description", "add `heatmap`: a base64 PNG of each pixel's largest channel error"}}}}}};
+                     {"description", "add `heatmap`: a base64 PNG of each pixel's largest R, G or B error"}}}}}};
   auto described = [&](const char* text) {
     Json schema = number;
     schema["description"] = text;
@@ -133,22 +189,24 @@ void compare_schemas(Json& schemas) {
       {"properties",
        {{"width", {{"type", "integer"}}},
         {"height", {{"type", "integer"}}},
-        {"maxError", described("largest absolute difference of any channel")},
-        {"meanError", described("mean absolute difference over every channel of every pixel")},
+        {"maxError", described("largest absolute difference of R, G or B of any pixel")},
+        {"meanError", described("mean absolute difference over R, G and B of every pixel")},
         {"rmse", described("root mean square difference over the same")},
         {"psnr", {{"type", {"number", "null"}}, {"description", "20 log10(255 / rmse) in dB; null when identical"}}},
-        {"fractionOver1", described("fraction of pixels whose largest channel error exceeds 1 level")},
+        {"fractionOver1", described("fraction of pixels whose largest R, G or B error exceeds 1 level")},
         {"fractionOver2", described("... exceeds 2 levels")},
         {"fractionOver8", described("... exceeds 8 levels")},
         {"worstPixel",
          {{"type", {"object", "null"}},
-          {"description", "the pixel holding maxError (top row is y = 0); null when identical"},
+          {"description", "the first pixel (row by row, top row y = 0) holding maxError, its RGBA values "
+                          "(alpha shown, not compared); null when identical"},
           {"properties", {{"x", {{"type", "integer"}}}, {"y", {{"type", "integer"}}}, {"a", rgba}, {"b", rgba}}}}},
         {"a", {{"type", "object"}, {"properties", {{"triangles", {{"type", "integer"}}}}}}},
         {"b", {{"type", "object"}, {"properties", {{"triangles", {{"type", "integer"}}}}}}},
         {"heatmap", {{"type", "string"}, {"contentEncoding", "base64"}, {"contentMediaType", "image/png"},
-                     {"description", "only with heatmap: true. Each pixel's largest channel error through the "
-                                     "inferno colour map: 0 black, 16 levels and more yellow, linear between"}}}}}};
+                     {"description", "only with heatmap: true. An 8-bit RGB PNG: each pixel's largest R, G or B "
+                                     "error through the inferno colour map: 0 black, 16 levels and more yellow, "
+                                     "linear between"}}}}}};
 }
 
 Json problem_schema() {

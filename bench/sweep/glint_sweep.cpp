@@ -221,10 +221,10 @@ struct Error {
   double max = 0, mean = 0, frac_over_2 = 0;  // 8-bit levels over RGB
 };
 
-// Through the compare endpoint's metrics (renderer/compare.h), over RGB.
+// The compare endpoint's metrics (renderer/compare.h: image error's one
+// definition, over RGB), on the 8-bit images as rendered.
 Error image_error(const glint::Image& image, const glint::Image& reference) {
-  const glint::ImageComparison c =
-      glint::compare_images(glint::decoded_channels(image, 3), glint::decoded_channels(reference, 3));
+  const glint::ImageComparison c = glint::compare_images(image, reference);
   return {c.max_error, c.mean_error, c.fraction_over_2};
 }
 

@@ -1,6 +1,7 @@
 // Saved states (kept in localStorage) and the comparison of one of them with
-// the current image: side by side, a difference view and idiff-style metrics,
-// computed here from the two PNGs. Like materialTutor's "save".
+// the current image: side by side, a difference view computed here from the
+// two PNGs, and idiff-style metrics as the server's POST /v1/compare gives
+// them. Like materialTutor's "save".
 import { h, button, uid } from './widgets.js';
 import { compareImages, differenceImage, decodePng, kThresholds } from './image-metrics.js';
 
@@ -37,6 +38,7 @@ export class ComparePanel {
     this.app = app;
     this.states = new SavedStates();
     this.active = null;   // {state, blob, data}
+    this.updateSeq = 0;   // the newest update(): an older one's server answer is dropped
     this.build();
     this.refreshList();
   }
@@ -116,6 +118,7 @@ export class ComparePanel {
       this.message.textContent = `The current image cannot be decoded here (${current.contentType}): ${error.message}`;
       return;
     }
+    const seq = ++this.updateSeq;
     const metrics = compareImages(data, this.active.data);
     if (!metrics.sameSize) {
       this.message.textContent = `Sizes differ: current ${metrics.sizes[0].join('×')}, saved ${metrics.sizes[1].join('×')}; nothing to compare.`;
@@ -130,8 +133,32 @@ export class ComparePanel {
     this.diffCanvas.width = diff.width;
     this.diffCanvas.height = diff.height;
     this.diffCanvas.getContext('2d').putImageData(diff, 0, 0);
-    this.message.textContent = metrics.maxAbs === 0 ? 'Identical pixels.' : '';
-    this.showMetrics(metrics);
+    // The numbers shown are the server's (POST /v1/compare, image error's one
+    // definition); the page's own, from the same two PNGs, are kept beside
+    // them in data-page-values, where the end-to-end test checks they agree.
+    let shown;
+    try { shown = await this.serverMetrics(this.active.state.scene); } catch (error) {
+      if (seq === this.updateSeq) this.message.textContent = `The server could not compare the images: ${error.message}`;
+      return;
+    }
+    if (seq !== this.updateSeq) return;  // a newer image came meanwhile
+    this.message.textContent = shown.maxAbs === 0 ? 'Identical pixels.' : '';
+    this.showMetrics(shown);
+    this.metrics.dataset.pageValues = JSON.stringify(metrics);
+  }
+
+  /** POST /v1/compare of the current scene against the saved one, as PNGs, in the shape compareImages() gives. */
+  async serverMetrics(savedScene) {
+    const body = JSON.stringify({ a: { ...this.app.currentScene(), format: 'png' }, b: { ...savedScene, format: 'png' } });
+    const response = await fetch('/v1/compare', { method: 'POST', headers: { 'Content-Type': 'application/json' }, body });
+    if (!response.ok) throw new Error(`HTTP ${response.status}`);
+    const m = await response.json();
+    return {
+      sameSize: true, width: m.width, height: m.height,
+      maxAbs: m.maxError, meanAbs: m.meanError, rmse: m.rmse, psnr: m.psnr ?? Infinity,
+      percentOver: { 1: 100 * m.fractionOver1, 2: 100 * m.fractionOver2, 8: 100 * m.fractionOver8 },
+      worstPixel: m.worstPixel ? { x: m.worstPixel.x, y: m.worstPixel.y } : null,
+    };
   }
 
   showMetrics(m) {
