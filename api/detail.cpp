@@ -91,8 +91,8 @@ void choose(Shape& s, double error) {
 class SquareLighting {
  public:
   SquareLighting(const Scene& scene, const Object& object, const glm::dmat4& modelview,
-                 const std::vector<EyeLight>& lights)
-      : scene_(scene), lights_(lights), modelview_(modelview) {
+                 const std::vector<EyeLight>& lights, std::int64_t& work)
+      : scene_(scene), lights_(lights), modelview_(modelview), work_(work) {
     const glm::dmat3 linear(modelview);
     normal_ = glm::transpose(glm::inverse(linear)) * glm::dvec3(0, 0, 1);
     // Which side faces the viewer, at the centre (as the reference renderer decides it).
@@ -107,6 +107,7 @@ class SquareLighting {
   // The mean error over an m x m lattice (m a multiple of n) of drawing the
   // square with n x n subdivisions, flat or smooth.
   double mean_error(int n, int m, bool flat) {
+    work_ += std::int64_t{m + 1} * (m + 1);
     double sum = 0;
     const int step = m / n;
     for (int b = 0; b <= m; ++b) {
@@ -137,6 +138,7 @@ class SquareLighting {
     const int scale = kFinest / m;
     std::optional<glm::dvec3>& memo = memo_[(b * scale) * (kFinest + 1) + a * scale];
     if (!memo) {
+      work_ += static_cast<std::int64_t>(lights_.size());
       const glm::dvec4 point(static_cast<double>(a) / m, static_cast<double>(b) / m, 0, 1);
       const LitColor lit = light_point(scene_.light_model, lights_, *material_,
                                        glm::dvec3(modelview_ * point), normal_);
@@ -153,6 +155,7 @@ class SquareLighting {
   const std::vector<EyeLight>& lights_;
   glm::dmat4 modelview_;
   glm::dvec3 normal_;
+  std::int64_t& work_;
   const Material* material_ = nullptr;
   std::vector<std::optional<glm::dvec3>> memo_ =
       std::vector<std::optional<glm::dvec3>>((kFinest + 1) * (kFinest + 1));
@@ -169,13 +172,21 @@ class SquareLighting {
 // kMaxShadingSubdivisions, and where cells would be under 2 pixels across the
 // bounding sphere's diameter projected at its nearest point (an upper bound
 // on the square's extent, so cells may end up nearer 1 pixel).
+//
+// `work` counts, over the scene, the lattice points compared and the light
+// evaluations (lights per point lit); once it passes kMaxAutoShadingWork the
+// squares after it get their cap unmeasured (finer than measuring would
+// give: the error only falls), so a body of many lit squares costs the HTTP
+// thread at most about kMaxAutoShadingWork steps, in scene order, the same
+// on the server and in the worker.
 int square_shading_subdivisions(const Scene& scene, const Object& object,
                                 const glm::dmat4& modelview, const std::vector<EyeLight>& lights,
-                                double pixels_across) {
+                                double pixels_across, std::int64_t& work) {
   int cap = kMaxShadingSubdivisions;
   while (cap > 1 && cap * 2 > pixels_across) cap /= 2;
   if (cap == 1 || lights.empty()) return 1;
-  SquareLighting lighting(scene, object, modelview, lights);
+  if (work >= kMaxAutoShadingWork) return cap;
+  SquareLighting lighting(scene, object, modelview, lights, work);
   const bool flat = object.shade_model == ShadeModel::flat;
   const double target = scene.max_shading_error;
   constexpr int kMeasured = SquareLighting::kFinest / 2;
@@ -240,9 +251,14 @@ double pixels_per_unit(const Scene& scene, const glm::dvec3& centre, double radi
 
 namespace {
 
+// What resolving the scene's objects in order carries from one to the next.
+struct Resolving {
+  std::optional<std::vector<EyeLight>> lights;  // only if a square needs them
+  std::int64_t shading_work = 0;                // square_shading_subdivisions' count
+};
+
 // Gives one automatic object the counts auto chooses, in place.
-void resolve_object(const Scene& scene, const glm::dmat4& view,
-                    std::optional<std::vector<EyeLight>>& lights, Object& o) {
+void resolve_object(const Scene& scene, const glm::dmat4& view, Resolving& state, Object& o) {
   const glm::dmat4 modelview = view * model_matrix(o.transform);
   const double stretch = spectral_norm(modelview);
   const Bounds b = bounds(o.shape);
@@ -250,8 +266,9 @@ void resolve_object(const Scene& scene, const glm::dmat4& view,
   const double scale = stretch * pixels_per_unit(scene, centre, stretch * b.radius);
   choose(o.shape, scale > 0 ? scene.max_pixel_error / scale : 1e300);
   if (o.shape.kind == ShapeKind::square && o.shade_model != ShadeModel::phong) {
-    if (!lights) lights = eye_lights(scene);  // only if a square needs them
-    const int n = square_shading_subdivisions(scene, o, modelview, *lights, 2 * b.radius * scale);
+    if (!state.lights) state.lights = eye_lights(scene);
+    const int n = square_shading_subdivisions(scene, o, modelview, *state.lights,
+                                              2 * b.radius * scale, state.shading_work);
     o.shape.subdivisions = {n, n};
   }
 }
@@ -265,18 +282,18 @@ bool chooses_counts(const Scene& scene, const Object& o) {
 Scene resolve_detail(const Scene& scene) {
   Scene out = scene;
   const glm::dmat4 view = view_matrix(scene.camera);
-  std::optional<std::vector<EyeLight>> lights;
+  Resolving state;
   for (Object& o : out.objects) {
     const bool automatic = is_automatic(scene, o);
     o.detail = automatic ? ObjectDetail::automatic : ObjectDetail::fixed;
-    if (chooses_counts(scene, o)) resolve_object(scene, view, lights, o);
+    if (chooses_counts(scene, o)) resolve_object(scene, view, state, o);
   }
   return out;
 }
 
 std::int64_t drawn_triangles(const Scene& scene) {
   const glm::dmat4 view = view_matrix(scene.camera);
-  std::optional<std::vector<EyeLight>> lights;
+  Resolving state;
   std::int64_t total = 0;
   for (const Object& o : scene.objects) {
     if (!chooses_counts(scene, o)) {
@@ -284,7 +301,7 @@ std::int64_t drawn_triangles(const Scene& scene) {
       continue;
     }
     Object resolved = o;  // an analytic shape: no mesh arrays to copy
-    resolve_object(scene, view, lights, resolved);
+    resolve_object(scene, view, state, resolved);
     total += triangle_count(resolved.shape);
   }
   return total;

@@ -14,7 +14,11 @@
 // either: it gets 1 x 1. Cube, teapot, the solids and meshes are as given.
 // Counts are capped at kMaxTessellation (kMaxGluSlices for cylinder and disk
 // slices), so the error may exceed the target for an object filling a huge
-// image. The validator counts the triangles of the resolved scene.
+// image. The validator counts the triangles of the resolved scene. The cost
+// per object is bounded (a power iteration, one transform product; a square
+// lit per vertex at most 33 x 33 lattice points), and a scene's squares
+// share one budget, kMaxAutoShadingWork (api/limits.h): past it a square is
+// not measured but given the finest subdivisions its size allows.
 #pragma once
 
 #include <cstdint>

@@ -3,6 +3,7 @@
 // so the ranges cannot drift.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <limits>
 
@@ -13,6 +14,9 @@ inline constexpr double kMaxShininess = 128;
 inline constexpr double kMaxSpotExponent = 128;
 inline constexpr double kMaxSpotCutoffDeg = 90;  // or exactly 180
 inline constexpr int kMaxShadingSubdivisions = 128;  // detail "auto" for a square lit per vertex
+// Lattice points and light evaluations detail "auto" spends measuring squares
+// lit per vertex, per scene (about 0.1 s); past it a square gets its cap.
+inline constexpr std::int64_t kMaxAutoShadingWork = 4'000'000;
 inline constexpr int kMaxTessellation = 1024;    // slices, stacks, sides, rings, loops, subdivisions
 inline constexpr int kMaxGluSlices = 239;        // gluCylinder, gluDisk: GLU's CACHE_SIZE - 1
 
@@ -21,6 +25,12 @@ inline constexpr int kMaxGluSlices = 239;        // gluCylinder, gluDisk: GLU's 
 // and the server narrows them with its flags.
 inline constexpr std::int64_t kNoTriangleLimit = std::numeric_limits<std::int64_t>::max();
 inline constexpr double kMaxIndex = 4294967295.0;  // mesh indices are uint32
+
+// What one request body may make the parser build (api/parse.h): nesting of
+// arrays and objects (a scene needs 6, a /v1/compare body 7), the bytes of
+// one object key.
+inline constexpr std::size_t kMaxJsonDepth = 64;     // deeper: too_deep
+inline constexpr std::size_t kMaxKeyBytes = 256;     // longer: key_too_long
 
 struct Limits {
   int max_width = 4096;

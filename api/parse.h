@@ -1,4 +1,4 @@
-// JSON -> Scene: parsing and validation of the contract (shared/SCENE-V1.md).
+// JSON -> Scene: parsing and validation of the contract (docs/SCENE.md).
 //
 // The user's mistakes are values, not exceptions: parse_scene returns either
 // a fully-defaulted Scene or every problem found, each naming its field by
@@ -35,9 +35,23 @@ struct ParseResult {
 ParseResult parse_scene(const nlohmann::json& document, const Limits& limits = {});
 ParseResult parse_scene(const nlohmann::ordered_json& document, const Limits& limits = {});
 
-// Parses text first (into an ordered_json); malformed JSON, numbers beyond
-// double (1e400) included, is one problem with code "malformed_json" whose
-// message gives the byte offset, line and column. Never throws for any input.
+// Text -> an ordered_json, in time and memory linear in the text (a SAX
+// handler appends members; nlohmann's own ordered parse is quadratic in an
+// object's key count). Malformed JSON, numbers beyond double (1e400)
+// included, is one problem with code "malformed_json" whose message gives
+// the byte offset, line and column. A well-formed document is refused, with
+// every such problem found (up to the problem cap), for a key given twice in
+// one object ("duplicate_key", at the second one's pointer), a key longer
+// than kMaxKeyBytes ("key_too_long", at its object's pointer) or nesting
+// deeper than kMaxJsonDepth ("too_deep", at the first value past it; parsing
+// stops there). Never throws for any input.
+struct JsonParseResult {
+  std::optional<nlohmann::ordered_json> document;  // set exactly when problems is empty
+  std::vector<Problem> problems;
+};
+JsonParseResult parse_json_text(std::string_view text);
+
+// parse_json_text, then parse_scene. Never throws for any input.
 ParseResult parse_scene_text(std::string_view text, const Limits& limits = {});
 
 // The scene an empty document gives under `limits`: Scene{} but for

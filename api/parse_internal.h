@@ -22,17 +22,24 @@ namespace glint::parsing {
 // More than this many problems in one document end with one too_many_problems.
 inline constexpr std::size_t kMaxProblems = 100;
 
+// Collects problems: the first kMaxProblems, then one too_many_problems;
+// every later one is only counted. Callers whose message costs more than a
+// bounded echo (a list of the user's names, suggestions) test full() first
+// and report without a message, so that a body of a million mistakes costs
+// a million counts and a hundred messages.
 class Context {
  public:
   Context(const Limits& limits, std::vector<Problem>& problems)
       : limits_(limits), problems_(problems) {}
   void report(const std::string& pointer, std::string_view code, std::string message);
-  std::size_t count() const { return problems_.size(); }
+  bool full() const { return problems_.size() >= kMaxProblems; }
+  std::size_t count() const { return reported_; }  // every report, listed or not
   const Limits& limits() const { return limits_; }
 
  private:
   const Limits& limits_;
   std::vector<Problem>& problems_;
+  std::size_t reported_ = 0;
 };
 
 // RFC 6901: "~" is written "~0" and "/" "~1"; invalid UTF-8 is replaced.
@@ -41,7 +48,10 @@ std::string child(const std::string& pointer, std::size_t index);
 
 // Replaces each invalid UTF-8 sequence with U+FFFD, so messages can be echoed.
 std::string sanitize_utf8(std::string_view text);
-std::string json_quoted(std::string_view text);  // "\"text\"", escaped and sanitized
+// "\"text\"", escaped and sanitized; text over kMaxQuotedBytes is cut on a
+// UTF-8 boundary: "\"abc…\" (4096 bytes)".
+inline constexpr std::size_t kMaxQuotedBytes = 200;
+std::string json_quoted(std::string_view text);
 std::string number_text(double x);               // 90, 0.25, 1e+300
 std::string type_text(ValueType type);           // "color ([r,g,b], [r,g,b,a] or a gray number)"
 std::string range_text(const FieldSpec& spec, const Limits& limits);  // "in [0, 90] or 180"

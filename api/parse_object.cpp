@@ -9,11 +9,22 @@
 namespace glint::parsing {
 namespace {
 
+// At most this many of the user's material names are listed in a message.
+constexpr std::size_t kMaxNamesListed = 8;
+
+// "\"brass\", \"steel\"", or past kMaxNamesListed "one of 20000 names:
+// \"a\", \"b\", ..., \"h\", ..." (in name order): bounded whatever the count.
 std::string names_text(const std::map<std::string, Material>& materials) {
-  std::string text;
-  for (const auto& [name, material] : materials)
-    text += (text.empty() ? "" : ", ") + json_quoted(name);
-  return text.empty() ? "none defined" : text;
+  if (materials.empty()) return "none defined";
+  std::string text = materials.size() > kMaxNamesListed
+                         ? "one of " + std::to_string(materials.size()) + " names: "
+                         : std::string();
+  std::size_t listed = 0;
+  for (const auto& [name, material] : materials) {
+    if (listed == kMaxNamesListed) return text + ", ...";
+    text += (listed++ == 0 ? "" : ", ") + json_quoted(name);
+  }
+  return text;
 }
 
 std::string shape_names() {
@@ -48,6 +59,10 @@ Material read_material_ref(Context& ctx, const std::string& pointer, const J& va
   const std::string& name = value.template get_ref<const std::string&>();
   const auto found = defaults.materials->find(name);
   if (found != defaults.materials->end()) return found->second;
+  if (ctx.full()) {  // counted, not listed
+    ctx.report(pointer, "unknown_material", {});
+    return {};
+  }
   ctx.report(pointer, "unknown_material",
              "expected the name of a material in /materials (" + names_text(*defaults.materials) +
                  "), got " + json_quoted(name));

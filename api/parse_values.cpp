@@ -17,11 +17,15 @@ std::string dump_safely(const J& value) {  // raw invalid UTF-8 would throw type
   return value.dump(-1, ' ', false, J::error_handler_t::replace);
 }
 
+// The longest prefix of at most `bytes` (< text.size()) bytes that ends on a UTF-8 boundary.
+std::string_view utf8_prefix(std::string_view text, std::size_t bytes) {
+  while (bytes > 0 && (static_cast<unsigned char>(text[bytes]) & 0xC0) == 0x80) --bytes;
+  return text.substr(0, bytes);
+}
+
 std::string truncated(std::string text) {
   if (text.size() <= kMaxEchoChars) return text;
-  std::size_t cut = kMaxEchoChars;
-  while (cut > 0 && (static_cast<unsigned char>(text[cut]) & 0xC0) == 0x80) --cut;  // UTF-8
-  return text.substr(0, cut) + "...";
+  return std::string(utf8_prefix(text, kMaxEchoChars)) + "...";
 }
 
 // A bounded rendering of a value, without dump()'s unbounded recursion into
@@ -180,6 +184,7 @@ bool read_color(Context& ctx, const std::string& pointer, const J& value, glm::d
 }  // namespace
 
 void Context::report(const std::string& pointer, std::string_view code, std::string message) {
+  ++reported_;
   if (problems_.size() > kMaxProblems) return;
   if (problems_.size() == kMaxProblems) {
     problems_.push_back({"", "too_many_problems",
@@ -224,7 +229,9 @@ std::string sanitize_utf8(std::string_view text) {
 }
 
 std::string json_quoted(std::string_view text) {
-  return dump_safely(nlohmann::json(sanitize_utf8(text)));
+  if (text.size() <= kMaxQuotedBytes) return dump_safely(nlohmann::json(sanitize_utf8(text)));
+  return dump_safely(nlohmann::json(sanitize_utf8(utf8_prefix(text, kMaxQuotedBytes)) + "\xE2\x80\xA6")) + " (" +
+         std::to_string(text.size()) + " bytes)";
 }
 
 std::string number_text(double x) {
@@ -312,6 +319,7 @@ bool expect_array(Context& ctx, const std::string& pointer, const J& value) {
 
 void report_unknown_field(Context& ctx, const std::string& pointer, std::string_view key,
                           const std::vector<std::string_view>& allowed) {
+  if (ctx.full()) return ctx.report(pointer, "unknown_field", {});  // counted, not listed
   std::string message = "expected one of " + join_quoted(allowed) + ", got " + json_quoted(key);
   for (std::string_view name : allowed)
     if (key.size() < 2 * name.size() + 2 &&

@@ -18,3 +18,9 @@ target_compile_options(glint_first_request PRIVATE ${GLINT_WARNINGS})
 add_executable(glint_encode_bench encode_bench.cpp)
 target_link_libraries(glint_encode_bench PRIVATE glint_renderer benchmark::benchmark)
 target_compile_options(glint_encode_bench PRIVATE ${GLINT_WARNINGS})
+
+# glint_parse_bench: parse + validation cost per KiB of hostile bodies (docs/RELIABILITY.md).
+add_executable(glint_parse_bench parse_bench.cpp)
+target_include_directories(glint_parse_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(glint_parse_bench PRIVATE glint_api benchmark::benchmark)
+target_compile_options(glint_parse_bench PRIVATE ${GLINT_WARNINGS})

@@ -126,8 +126,8 @@ TEST(Detail, NoTriangleLimitAcceptsAnyCount) {
 
 // A square lit per vertex under auto: subdivided where the lighting changes
 // across it (a spotlight inside it), not where it does not.
-std::string spot_square(const std::string& extra) {
-  return R"({"width": 256, "height": 256, "detail": "auto",
+std::string spot_square(const std::string& extra, int size = 256) {
+  return R"({"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) + R"(, "detail": "auto",
       "camera": {"eye": [0, 0, 6], "fovy": 30}, "lightModel": {"ambient": 0.1},
       "lights": [{"position": [0, 0, 1.5, 1], "spotDirection": [0, 0, -1], "spotCutoff": 25,
                   "spotExponent": 4, "diffuse": 0.9, "specular": 0.3}],
@@ -163,8 +163,8 @@ TEST(DetailShading, NothingToSeeNoSubdivisions) {
       "objects": [{"shape": "square"}]})"), 1);
   // The same spot scene 16 pixels wide: no cells much under a pixel (the
   // cap uses the bounding sphere at its nearest point, 36 px across here).
-  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth", "width": 16, "height": 16)")), 16);
-  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth", "width": 4, "height": 4)")), 4);
+  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth")", 16)), 16);
+  EXPECT_LE(subdivisions(spot_square(R"(, "shadeModel": "smooth")", 4)), 4);
 }
 
 // The side the viewer sees decides the material judged: the square turned

@@ -398,12 +398,13 @@ TEST(ParseErrors, NonFiniteNumbersInABuiltDocumentAreRejected) {
 }
 
 TEST(ParseErrors, LongAndDeepValuesAreEchoedBounded) {
-  std::string deep(100000, '[');
-  deep += std::string(100000, ']');
-  const ParseResult result = test::parse("{\"width\": " + deep + "}");
-  ASSERT_EQ(result.problems.size(), 1u);
-  EXPECT_EQ(result.problems[0].code, "wrong_type");
-  EXPECT_LT(result.problems[0].message.size(), 200u);
+  for (const std::size_t levels : {std::size_t{60}, std::size_t{100000}}) {  // under, past kMaxJsonDepth
+    const std::string deep = std::string(levels, '[') + std::string(levels, ']');
+    const ParseResult result = test::parse("{\"width\": " + deep + "}");
+    ASSERT_EQ(result.problems.size(), 1u);
+    EXPECT_EQ(result.problems[0].code, levels < kMaxJsonDepth ? "wrong_type" : "too_deep");
+    EXPECT_LT(result.problems[0].message.size(), 200u);
+  }
 }
 
 // Found by tests/renderer/render_fuzz_test.cpp: an EXR writes the background

@@ -25,6 +25,14 @@ std::set<std::pair<std::string, std::string>> pointers_and_codes(const std::vect
   return out;
 }
 
+// Arrays and objects nested in the document, itself included.
+std::size_t depth(const json& value) {
+  std::size_t deepest = 0;
+  if (value.is_structured())
+    for (const json& item : value) deepest = std::max(deepest, depth(item));
+  return value.is_structured() ? deepest + 1 : 0;
+}
+
 // The pointer names a value of the document, or the object a missing member
 // would be in.
 bool names_the_document(const json& document, const std::string& pointer) {
@@ -43,6 +51,11 @@ TEST(ParseFuzz, MutatedDocumentsGetNamedProblemsOrRoundTrip) {
     const ParseResult parsed = parse_scene(document);
     const std::string text = document.dump();
     const ParseResult from_text = parse_scene_text(text);
+    if (depth(document) > kMaxJsonDepth) {  // the text parser refuses it whole (a built document is not limited)
+      ASSERT_EQ(from_text.problems.size(), 1u);
+      EXPECT_EQ(from_text.problems[0].code, "too_deep");
+      continue;
+    }
     EXPECT_EQ(pointers_and_codes(parsed.problems), pointers_and_codes(from_text.problems));
     EXPECT_LE(parsed.problems.size(), 101u);  // kMaxProblems and one too_many_problems
     for (const Problem& problem : parsed.problems) {
