@@ -1,14 +1,15 @@
-// The page runs under a strict Content-Security-Policy (the server is to send
-// one: default-src 'self', images also from blob: and data:): no inline
-// <script>, no inline handlers, no eval, no inline <style> or style="" in the
-// HTML. The policy is added here to the page's own answer, so this holds
-// whether or not the server sends it yet.
+// The page runs under the server's strict Content-Security-Policy (self only,
+// images also from blob: and data:): no inline <script>, no inline handlers,
+// no eval, no inline <style> or style="" in the HTML. The policy is set here
+// on the page's answer too, so the spec holds with a server that sends none.
 import fs from 'node:fs/promises';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { test, expect, settled, shinySphere, applySceneJson } from './helpers.mjs';
 
-const kPolicy = "default-src 'self'; img-src 'self' blob: data:; object-src 'none'; base-uri 'none'; frame-ancestors 'none'";
+// The policy server/static_files.cpp sends with the page (kPagePolicy).
+const kPolicy = "default-src 'self'; script-src 'self'; style-src 'self'; img-src 'self' blob: data:; connect-src 'self'; "
+  + "object-src 'none'; base-uri 'none'; form-action 'self'; frame-ancestors 'none'";
 const webRoot = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../../../web');
 
 test('index.html has no inline script, handler or style', async () => {
