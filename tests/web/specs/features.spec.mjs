@@ -49,6 +49,14 @@ test('save a state, compare it beside the current image: metrics and a differenc
   expect(metrics.psnr).toBeGreaterThan(10);
   expect(metrics.percentOver[1]).toBeGreaterThanOrEqual(metrics.percentOver[8]);
   expect(metrics.percentOver[8]).toBeGreaterThan(0);
+  // Shown are the server's numbers (POST /v1/compare); the page's own, from the
+  // same two PNGs, agree: one definition of image error, over R, G and B.
+  const pageValues = JSON.parse(await page.locator('.metrics').getAttribute('data-page-values'));
+  expect(metrics.maxAbs).toBe(pageValues.maxAbs);
+  expect(metrics.meanAbs).toBeCloseTo(pageValues.meanAbs, 6);
+  expect(metrics.rmse).toBeCloseTo(pageValues.rmse, 6);
+  for (const t of [1, 2, 8]) expect(metrics.percentOver[t]).toBeCloseTo(pageValues.percentOver[t], 9);
+  expect(metrics.worstPixel).toEqual(pageValues.worstPixel);
   const diffPixels = await page.locator('.diff-canvas').evaluate((c) => {
     const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
     let n = 0;
