@@ -12,7 +12,7 @@ PACKAGES=(
   build-essential cmake pkg-config git ca-certificates
   libcpp-httplib-dev nlohmann-json3-dev libglm-dev libopenimageio-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev libssl-dev
 )
 TEST_PACKAGES=(curl chromium nginx python3 procps)  # procps: pgrep, for the scale-out test
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is

@@ -5,8 +5,9 @@
 namespace glint {
 
 void keep_freed_memory() {
-  mallopt(M_MMAP_THRESHOLD, 128 << 20);  // blocks under 128 MiB come from the heap
-  mallopt(M_TRIM_THRESHOLD, 512 << 20);  // and the heap keeps up to 512 MiB free
+  mallopt(M_MMAP_THRESHOLD, static_cast<int>(kMmapThreshold));  // setting it also stops glibc raising it
+  mallopt(M_TRIM_THRESHOLD, static_cast<int>(kTrimThreshold));
+  mallopt(M_ARENA_MAX, kArenas);  // the HTTP process's many threads share few heaps
 }
 
 }  // namespace glint

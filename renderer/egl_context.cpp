@@ -111,11 +111,23 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
   }
   if (display == EGL_NO_DISPLAY) throw Error(egl_error_text("eglGetPlatformDisplayEXT"));
   if (!initialize_display(display)) throw Error(egl_error_text("eglInitialize"));
+  // From here a throw releases what was made: the constructor never
+  // finishes, so the destructor would not.
+  struct Partial {
+    EGLDisplay display;
+    EGLContext context = EGL_NO_CONTEXT;
+    bool kept = false;
+    ~Partial() {
+      if (kept) return;
+      if (context != EGL_NO_CONTEXT) {
+        eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
+        eglDestroyContext(display, context);
+      }
+      release_display(display);
+    }
+  } partial{display};
   display_ = display;
-  if (!eglBindAPI(EGL_OPENGL_API)) {
-    release_display(display);
-    throw Error(egl_error_text("eglBindAPI(EGL_OPENGL_API)"));
-  }
+  if (!eglBindAPI(EGL_OPENGL_API)) throw Error(egl_error_text("eglBindAPI(EGL_OPENGL_API)"));
 
   const EGLint profile_bit = profile == GlProfile::core ? EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT
                                                         : EGL_CONTEXT_OPENGL_COMPATIBILITY_PROFILE_BIT;
@@ -124,12 +136,11 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
                                EGL_CONTEXT_OPENGL_PROFILE_MASK, profile_bit, EGL_NONE};
   // EGL_KHR_no_config_context: no surface, so no config is needed.
   EGLContext context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
-  if (context == EGL_NO_CONTEXT) {
-    release_display(display);
-    throw Error(egl_error_text("eglCreateContext (OpenGL 4.5 core)"));
-  }
+  if (context == EGL_NO_CONTEXT) throw Error(egl_error_text("eglCreateContext (OpenGL 4.5 core)"));
+  partial.context = context;
   context_ = context;
   make_current();
+  partial.kept = true;
 }
 
 EglContext::~EglContext() {

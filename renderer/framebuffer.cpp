@@ -1,5 +1,6 @@
 #include "renderer/framebuffer.h"
 
+#include <algorithm>
 #include <string>
 
 #include "renderer/error.h"
@@ -25,6 +26,14 @@ void require_complete(GLuint fbo, const FramebufferSpec& spec) {
                 std::to_string(status) + ")");
 }
 
+void release(const Framebuffer& fb) {
+  const GLuint fbos[] = {fb.draw_fbo, fb.resolve_fbo};
+  const GLuint rbs[] = {fb.color_rb, fb.depth_rb, fb.resolve_rb};
+  glDeleteFramebuffers(2, fbos);
+  glDeleteRenderbuffers(3, rbs);
+}
+
+// Nothing leaks when the driver refuses: what was made is released.
 Framebuffer create(const FramebufferSpec& spec) {
   Framebuffer fb;
   fb.spec = spec;
@@ -34,22 +43,20 @@ Framebuffer create(const FramebufferSpec& spec) {
   fb.depth_rb = renderbuffer(GL_DEPTH_COMPONENT24, spec.samples, spec.width, spec.height);
   glNamedFramebufferRenderbuffer(fb.draw_fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb.color_rb);
   glNamedFramebufferRenderbuffer(fb.draw_fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, fb.depth_rb);
-  require_complete(fb.draw_fbo, spec);
-  if (spec.samples > 1) {
-    glCreateFramebuffers(1, &fb.resolve_fbo);
-    fb.resolve_rb = renderbuffer(color_format, 1, spec.width, spec.height);
-    glNamedFramebufferRenderbuffer(fb.resolve_fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb.resolve_rb);
-    require_complete(fb.resolve_fbo, spec);
+  try {
+    require_complete(fb.draw_fbo, spec);
+    if (spec.samples > 1) {
+      glCreateFramebuffers(1, &fb.resolve_fbo);
+      fb.resolve_rb = renderbuffer(color_format, 1, spec.width, spec.height);
+      glNamedFramebufferRenderbuffer(fb.resolve_fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, fb.resolve_rb);
+      require_complete(fb.resolve_fbo, spec);
+    }
+    check_gl("FramebufferCache create");
+  } catch (...) {
+    release(fb);
+    throw;
   }
-  check_gl("FramebufferCache create");
   return fb;
-}
-
-void release(const Framebuffer& fb) {
-  const GLuint fbos[] = {fb.draw_fbo, fb.resolve_fbo};
-  const GLuint rbs[] = {fb.color_rb, fb.depth_rb, fb.resolve_rb};
-  glDeleteFramebuffers(2, fbos);
-  glDeleteRenderbuffers(3, rbs);
 }
 
 }  // namespace
@@ -63,24 +70,40 @@ GLenum color_internal_format(ImageFormat format) {
   return GL_RGBA8;
 }
 
-const Framebuffer& FramebufferCache::get(const FramebufferSpec& spec) {
-  for (auto it = lru_.begin(); it != lru_.end(); ++it) {
-    if (it->spec == spec) {
-      lru_.splice(lru_.begin(), lru_, it);
-      return lru_.front();
-    }
-  }
-  if (lru_.size() >= capacity_) {
-    release(lru_.back());
-    lru_.pop_back();
-  }
-  lru_.push_front(create(spec));
-  ++creations_;
-  return lru_.front();
+std::size_t framebuffer_bytes(const FramebufferSpec& spec) {
+  std::size_t color = 4;
+  if (spec.format == ImageFormat::png16) color = 8;
+  if (spec.format == ImageFormat::exr) color = 16;
+  const std::size_t pixels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
+  const std::size_t samples = static_cast<std::size_t>(std::max(spec.samples, 1));
+  return pixels * (samples * (color + 4) + (samples > 1 ? color : 0));
 }
 
-FramebufferCache::~FramebufferCache() {
-  for (const Framebuffer& fb : lru_) release(fb);
+std::size_t FramebufferSpecHash::operator()(const FramebufferSpec& spec) const {
+  std::size_t h = static_cast<std::size_t>(spec.width);
+  for (std::size_t v : {std::size_t(spec.height), std::size_t(spec.samples), std::size_t(spec.format)})
+    h = h * 31 + v;
+  return h;
 }
+
+FramebufferCache::FramebufferCache(std::size_t byte_budget)
+    : framebuffers_(byte_budget, [](Framebuffer& fb) { release(fb); }) {}
+
+const Framebuffer& FramebufferCache::get(const FramebufferSpec& spec) {
+  end_frame();
+  if (const Framebuffer* found = framebuffers_.find(spec)) return *found;
+  Framebuffer fb = create(spec);
+  ++creations_;
+  const std::size_t bytes = framebuffer_bytes(spec);
+  if (bytes <= framebuffers_.max_bytes()) return *framebuffers_.insert(spec, fb, bytes);
+  return oversized_.emplace(fb);
+}
+
+void FramebufferCache::end_frame() {
+  if (oversized_) release(*oversized_);
+  oversized_.reset();
+}
+
+FramebufferCache::~FramebufferCache() { end_frame(); }
 
 }  // namespace glint

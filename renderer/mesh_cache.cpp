@@ -3,16 +3,16 @@
 #include <cstring>
 #include <sstream>
 
+#include "renderer/sha256.h"
 #include "renderer/shapes.h"
 
 namespace glint {
 namespace {
 
-// FNV-1a over raw bytes: a mesh's arrays are keyed by content.
-std::uint64_t fnv1a(const void* data, std::size_t size, std::uint64_t h = 1469598103934665603ull) {
-  const auto* bytes = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < size; ++i) h = (h ^ bytes[i]) * 1099511628211ull;
-  return h;
+void release(const GpuMesh& mesh) {
+  glDeleteVertexArrays(1, &mesh.vertex_array);
+  glDeleteBuffers(1, &mesh.vertex_buffer);
+  glDeleteBuffers(1, &mesh.index_buffer);
 }
 
 GpuMesh upload(const MeshData& data) {
@@ -40,14 +40,13 @@ GpuMesh upload(const MeshData& data) {
   }
   mesh.index_count = static_cast<GLsizei>(data.indices.size());
   mesh.bytes = interleaved.size() * sizeof(float) + data.indices.size() * sizeof(std::uint32_t);
-  check_gl("MeshCache upload");
+  try {
+    check_gl("MeshCache upload");
+  } catch (...) {  // out of memory: nothing half-made is left behind
+    release(mesh);
+    throw;
+  }
   return mesh;
-}
-
-void release(const GpuMesh& mesh) {
-  glDeleteVertexArrays(1, &mesh.vertex_array);
-  glDeleteBuffers(1, &mesh.vertex_buffer);
-  glDeleteBuffers(1, &mesh.index_buffer);
 }
 
 }  // namespace
@@ -60,41 +59,37 @@ std::string shape_cache_key(const Shape& s) {
       << s.sides << ',' << s.rings << ',' << s.loops << ',' << s.subdivisions[0] << ','
       << s.subdivisions[1];
   if (s.kind == ShapeKind::mesh) {
-    std::uint64_t h = fnv1a(s.positions.data(), s.positions.size() * sizeof(double));
-    h = fnv1a(s.normals.data(), s.normals.size() * sizeof(double), h);
-    h = fnv1a(s.indices.data(), s.indices.size() * sizeof(std::uint32_t), h);
-    key << ":mesh:" << s.positions.size() << ',' << s.normals.size() << ',' << s.indices.size() << ','
-        << std::hex << h;
+    // SHA-256 of the arrays with their lengths: a collision, which would draw
+    // one scene's geometry under another's ETag, cannot be built on purpose
+    // (64-bit FNV's could).
+    Sha256 hash;
+    for (std::size_t count : {s.positions.size(), s.normals.size(), s.indices.size()})
+      hash.update(&count, sizeof count);
+    hash.update(s.positions.data(), s.positions.size() * sizeof(double));
+    hash.update(s.normals.data(), s.normals.size() * sizeof(double));
+    hash.update(s.indices.data(), s.indices.size() * sizeof(std::uint32_t));
+    const Sha256Digest digest = hash.digest();
+    key << ":mesh:" << to_hex(digest.data(), digest.size());
   }
   return key.str();
 }
 
+MeshCache::MeshCache(std::size_t byte_budget) : meshes_(byte_budget, [](GpuMesh& mesh) { release(mesh); }) {}
+
 const GpuMesh& MeshCache::get(const Shape& shape) {
   std::string key = shape_cache_key(shape);
-  if (auto found = meshes_.find(key); found != meshes_.end()) {
-    lru_.splice(lru_.begin(), lru_, found->second);
-    return found->second->second;
-  }
+  if (const GpuMesh* found = meshes_.find(key)) return *found;
   GpuMesh mesh = upload(tessellate(shape));
   ++uploads_;
-  evict_to(budget_ > mesh.bytes ? budget_ - mesh.bytes : 0);
-  bytes_ += mesh.bytes;
-  lru_.emplace_front(key, mesh);
-  meshes_[std::move(key)] = lru_.begin();
-  return lru_.front().second;
+  if (mesh.bytes <= meshes_.max_bytes()) return *meshes_.insert(key, mesh, mesh.bytes);
+  return oversized_.emplace_back(mesh);
 }
 
-void MeshCache::evict_to(std::size_t bytes) {
-  while (bytes_ > bytes && !lru_.empty()) {
-    release(lru_.back().second);
-    bytes_ -= lru_.back().second.bytes;
-    meshes_.erase(lru_.back().first);
-    lru_.pop_back();
-  }
+void MeshCache::end_frame() {
+  for (const GpuMesh& mesh : oversized_) release(mesh);
+  oversized_.clear();
 }
 
-MeshCache::~MeshCache() {
-  for (const Entry& entry : lru_) release(entry.second);
-}
+MeshCache::~MeshCache() { end_frame(); }
 
 }  // namespace glint

@@ -1,15 +1,16 @@
 // Shapes tessellated once per parameter set and kept in GPU buffers, least
-// recently used evicted past a byte budget: a repeated request creates no
-// buffer.
+// recently used evicted past a byte budget (the buffers' bytes): a repeated
+// request creates no buffer. A mesh larger than the whole budget is drawn
+// and released at end_frame(), never kept.
 #pragma once
 
 #include <cstdint>
 #include <list>
 #include <string>
-#include <unordered_map>
 
 #include "api/scene.h"
 #include "renderer/gl.h"
+#include "renderer/lru_cache.h"
 
 namespace glint {
 
@@ -25,20 +26,24 @@ std::string shape_cache_key(const Shape& shape);
 
 class MeshCache {
  public:
-  explicit MeshCache(std::size_t byte_budget = 256u << 20) : budget_(byte_budget) {}
+  static constexpr std::size_t kDefaultBytes = std::size_t{128} << 20;
+
+  explicit MeshCache(std::size_t byte_budget = kDefaultBytes);
   ~MeshCache();
   MeshCache(const MeshCache&) = delete;
   MeshCache& operator=(const MeshCache&) = delete;
 
-  const GpuMesh& get(const Shape& shape);  // tessellates and uploads on a miss
+  // Tessellates and uploads on a miss. The mesh stays valid until the next
+  // get() (GL defers the deletion of buffers a queued draw still reads).
+  const GpuMesh& get(const Shape& shape);
+  void end_frame();  // releases the meshes too large to keep
   std::uint64_t uploads() const { return uploads_; }
+  std::size_t bytes() const { return meshes_.bytes(); }
+  std::size_t max_bytes() const { return meshes_.max_bytes(); }
 
  private:
-  using Entry = std::pair<std::string, GpuMesh>;
-  void evict_to(std::size_t bytes);
-  std::size_t budget_, bytes_ = 0;
-  std::list<Entry> lru_;  // most recent first
-  std::unordered_map<std::string, std::list<Entry>::iterator> meshes_;
+  LruCache<std::string, GpuMesh> meshes_;
+  std::list<GpuMesh> oversized_;  // drawn this frame, not kept
   std::uint64_t uploads_ = 0;
 };
 

@@ -1,5 +1,6 @@
 #include "renderer/programs.h"
 
+#include <algorithm>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -69,6 +70,9 @@ Program link_program(const ProgramKey& key) {
   Program program;
   program.id = id;
   program.light_slots = light_slots(key);
+  GLint binary_length = 0;
+  glGetProgramiv(id, GL_PROGRAM_BINARY_LENGTH, &binary_length);
+  program.bytes = static_cast<std::size_t>(std::max(binary_length, 0)) + kProgramOverheadBytes;
   program.uniforms = UniformLocations{at("u_modelview"),         at("u_mvp"),
                                       at("u_normal_matrix"),     at("u_light_position"),
                                       at("u_light_attenuation"), at("u_spot_direction"),
@@ -219,24 +223,21 @@ void set_feature_uniforms(const Program& program, const ProgramKey& features) {
   set_mask(at.hoisted_half, hoisted_half_mask(features));
 }
 
+ProgramCache::ProgramCache(std::size_t byte_budget)
+    : programs_(byte_budget, [](Program& program) { glDeleteProgram(program.id); }) {}
+
 const Program& ProgramCache::get(const ProgramKey& key) {
-  if (auto found = programs_.find(key); found != programs_.end()) {
-    lru_.splice(lru_.begin(), lru_, found->second);
-    return found->second->second;
-  }
-  if (programs_.size() >= capacity_) {
-    glDeleteProgram(lru_.back().second.id);
-    programs_.erase(lru_.back().first);
-    lru_.pop_back();
-  }
-  lru_.emplace_front(key, link_program(key));
+  if (oversized_.id != 0) glDeleteProgram(oversized_.id);
+  oversized_ = {};
+  if (const Program* found = programs_.find(key)) return *found;
+  Program program = link_program(key);
   ++compilations_;
-  programs_[key] = lru_.begin();
-  return lru_.front().second;
+  if (program.bytes <= programs_.max_bytes()) return *programs_.insert(key, program, program.bytes);
+  return oversized_ = program;
 }
 
 ProgramCache::~ProgramCache() {
-  for (const Entry& entry : lru_) glDeleteProgram(entry.second.id);
+  if (oversized_.id != 0) glDeleteProgram(oversized_.id);
 }
 
 }  // namespace glint

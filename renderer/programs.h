@@ -7,13 +7,12 @@
 #pragma once
 
 #include <cstdint>
-#include <list>
 #include <string>
-#include <unordered_map>
 
 #include "api/limits.h"
 #include "api/scene.h"
 #include "renderer/gl.h"
+#include "renderer/lru_cache.h"
 
 namespace glint {
 
@@ -68,29 +67,38 @@ struct Program {
   GLuint id = 0;
   int light_slots = 0;  // stride of the per-side product arrays
   UniformLocations uniforms{};
+  std::size_t bytes = 0;  // what the driver holds for it (program_bytes())
 };
+
+// A linked program's memory, estimated: its binary (GL_PROGRAM_BINARY_LENGTH,
+// where the driver reports one) plus kProgramOverheadBytes for what no query
+// reports (llvmpipe's JIT-compiled variants, the driver's objects).
+inline constexpr std::size_t kProgramOverheadBytes = std::size_t{256} << 10;
 
 // An uber program's feature uniforms, from the scene's own (specialized) key.
 void set_feature_uniforms(const Program& program, const ProgramKey& features);
 
-// Programs by key, least recently used evicted past `capacity`.
+// Programs by key, least recently used evicted past a byte budget
+// (renderer/lru_cache.h).
 class ProgramCache {
  public:
-  explicit ProgramCache(std::size_t capacity = 64) : capacity_(capacity) {}
+  static constexpr std::size_t kDefaultBytes = std::size_t{32} << 20;
+
+  explicit ProgramCache(std::size_t byte_budget = kDefaultBytes);
   ~ProgramCache();
   ProgramCache(const ProgramCache&) = delete;
   ProgramCache& operator=(const ProgramCache&) = delete;
 
   // Compiles on first use; throws glint::Error with the info log and key.
+  // Valid until the next get().
   const Program& get(const ProgramKey& key);
-  std::size_t size() const { return programs_.size(); }
+  std::size_t size() const { return programs_.entries(); }
+  std::size_t bytes() const { return programs_.bytes(); }
   std::uint64_t compilations() const { return compilations_; }
 
  private:
-  using Entry = std::pair<ProgramKey, Program>;
-  std::size_t capacity_;
-  std::list<Entry> lru_;  // most recent first
-  std::unordered_map<ProgramKey, std::list<Entry>::iterator, ProgramKeyHash> programs_;
+  LruCache<ProgramKey, Program, ProgramKeyHash> programs_;
+  Program oversized_;  // one over the whole budget: kept until the next get()
   std::uint64_t compilations_ = 0;
 };
 

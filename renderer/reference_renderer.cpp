@@ -8,12 +8,17 @@
 #include <atomic>
 #include <cassert>
 #include <cmath>
+#include <exception>
 #include <memory>
+#include <mutex>
 #include <optional>
+#include <system_error>
 #include <thread>
 #include <vector>
 
 #include "api/lighting.h"
+#include "api/triangle_count.h"
+#include "renderer/cpus.h"
 #include "renderer/reference_shapes.h"
 
 namespace glint {
@@ -53,7 +58,7 @@ struct SceneSetup {
 };
 
 // A singular modelview flattens the object and leaves its normals undefined
-// (GL-LIGHTING.md, Transforms): such an object is not drawn.
+// (docs/LIGHTING.md, Spaces): such an object is not drawn.
 std::optional<PreparedObject> prepare_object(const Object& object, const glm::dmat4& view) {
   PreparedObject out;
   out.object = &object;
@@ -69,7 +74,7 @@ std::optional<PreparedObject> prepare_object(const Object& object, const glm::dm
                             out.modelview[3][3]);
   out.affine = last_row == glm::dvec4(0, 0, 0, 1);
   if (!reference_detail::is_analytic(object.shape.kind))
-    out.mesh = std::make_unique<TriangleMesh>(object.shape);
+    out.mesh = std::make_unique<TriangleMesh>(object.shape, out.normal_matrix);
   return out;
 }
 
@@ -196,6 +201,27 @@ void store(Image& image, std::size_t pixel, const glm::dvec4& color) {
 
 }  // namespace
 
+ReferenceCost estimate_reference_cost(const Scene& scene, int supersample) {
+  ReferenceCost cost;
+  const double n = std::max(supersample, 1);
+  cost.rays = static_cast<double>(scene.width) * scene.height * n * n;
+  int lights = 0;
+  for (const Light& light : scene.lights) lights += light.enabled ? 1 : 0;
+  cost.per_ray = 2 + lights / 4.0;
+  for (const Object& object : scene.objects) {
+    if (object.shape.kind == ShapeKind::torus) {
+      cost.per_ray += 4;  // a quartic's roots
+    } else if (reference_detail::is_analytic(object.shape.kind)) {
+      cost.per_ray += 1;
+    } else {
+      const double triangles = std::max<double>(1, static_cast<double>(triangle_count(object.shape)));
+      cost.per_ray += 1 + std::log2(triangles) / 2;
+      cost.setup += triangles * (1 + std::log2(triangles));
+    }
+  }
+  return cost;
+}
+
 Image render_reference(const Scene& scene, const ReferenceOptions& options) {
   assert(options.supersample >= 1 && "glint::render_reference(): supersample must be >= 1");
   assert(scene.width >= 1 && scene.height >= 1 && "glint::render_reference(): empty image");
@@ -219,21 +245,44 @@ Image render_reference(const Scene& scene, const ReferenceOptions& options) {
 
   const int n = std::max(options.supersample, 1);
   std::atomic<int> next_row{0};
-  const auto work = [&] {
-    for (int row = next_row++; row < scene.height; row = next_row++) {
-      for (int x = 0; x < scene.width; ++x) {
-        store(image, static_cast<std::size_t>(row) * scene.width + x,
-              shade_pixel(setup, x, row, n));
+  std::atomic<bool> late{false}, stop{false};
+  std::mutex failure_mutex;
+  std::exception_ptr failure;  // the first thread's exception, rethrown here
+  // Each thread checks the deadline before every pixel (a pixel is n^2 rays,
+  // far more than a clock read), so a render stops within a pixel's time of
+  // it, and every thread stops once one has seen it or has failed.
+  const auto work = [&]() noexcept {
+    try {
+      for (int row = next_row++; row < scene.height && !stop; row = next_row++) {
+        for (int x = 0; x < scene.width; ++x) {
+          if (stop) return;
+          if (Clock::now() >= options.deadline) {
+            late = stop = true;
+            return;
+          }
+          store(image, static_cast<std::size_t>(row) * scene.width + x, shade_pixel(setup, x, row, n));
+        }
       }
+    } catch (...) {
+      std::lock_guard lock(failure_mutex);
+      if (!failure) failure = std::current_exception();
+      stop = true;
     }
   };
-  const int threads = std::clamp(
-      options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency()),
-      1, scene.height);
+  const int threads = std::clamp(options.threads > 0 ? options.threads : usable_cpus(), 1, scene.height);
   std::vector<std::thread> pool;
-  for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  try {
+    for (int i = 1; i < threads; ++i) pool.emplace_back(work);
+  } catch (const std::system_error&) {
+    // No more threads to be had: the ones started (and this one) do it all.
+  }
   work();
   for (std::thread& thread : pool) thread.join();
+  if (failure) std::rethrow_exception(failure);
+  if (late)
+    throw DeadlineExceeded("the reference render was stopped at the request's deadline, at row " +
+                           std::to_string(std::min(next_row.load(), scene.height)) + " of " +
+                           std::to_string(scene.height));
   return image;
 }
 

@@ -28,19 +28,46 @@
 //
 // Deterministic: every pixel is computed alone, so the bytes do not depend
 // on the thread count. Thread-safe: no state outside the call.
+//
+// Bounded: its cost is estimated before any work (estimate_reference_cost(),
+// so a server can refuse what would not fit its budget), and it stops at a
+// deadline, checked before every pixel.
 #pragma once
 
 #include "api/scene.h"
+#include "renderer/clock.h"
+#include "renderer/error.h"
 #include "renderer/renderer.h"
 
 namespace glint {
 
 struct ReferenceOptions {
   int supersample = 8;  // n x n stratified sub-samples per pixel (n >= 1)
-  int threads = 0;      // 0: std::thread::hardware_concurrency()
+  int threads = 0;      // 0: usable_cpus() (renderer/cpus.h)
+  Clock::time_point deadline = Clock::time_point::max();
 };
 
-// Renders a validated scene.
+// What render_reference() throws when the deadline passes before the last pixel.
+class DeadlineExceeded : public Error {
+ public:
+  using Error::Error;
+};
+
+// The work of a reference render, in units of about one ray-sphere test
+// (~100 ns on one core of the 2-core development host; measured per term):
+//   rays     = width x height x supersample^2
+//   per ray  = 2 (the ray and the shading of its hit) + lights / 4
+//              + per object: analytic shape 1, torus 4 (a quartic),
+//                triangles 1 + log2(T) / 2 (the BVH's descent)
+//   setup    = sum over triangle objects of T (1 + log2 T), building their BVHs
+//   units    = rays x per ray + setup
+struct ReferenceCost {
+  double rays = 0, per_ray = 0, setup = 0;
+  double units() const { return rays * per_ray + setup; }
+};
+ReferenceCost estimate_reference_cost(const Scene& scene, int supersample = ReferenceOptions{}.supersample);
+
+// Renders a validated scene. Throws DeadlineExceeded at options.deadline.
 Image render_reference(const Scene& scene, const ReferenceOptions& options = {});
 
 }  // namespace glint

@@ -247,6 +247,9 @@ struct Renderer::Impl {
       case ImageFormat::exr: image.rgba32f = read_pixels<float>(fb, GL_FLOAT); break;
     }
     stats.timings.readback_ms = ms_since(start);
+    // What is too large to keep goes now, not at the next request.
+    framebuffers.end_frame();
+    meshes.end_frame();
     return image;
   }
 };
@@ -296,18 +299,20 @@ Limits Renderer::gl_limits() const {
                              impl_->info.max_viewport_dims[1]});
   limits.max_width = std::min(limits.max_width, size);
   limits.max_height = std::min(limits.max_height, size);
-  limits.max_samples = impl_->info.max_samples;
+  // A GPU may report 32 or more: the server's limit (8) still caps it, as
+  // every sample is colour and depth memory per pixel.
+  limits.max_samples = std::min(limits.max_samples, impl_->info.max_samples);
   return limits;
 }
 
-Image Renderer::render(const Scene& scene, RenderStats* stats) {
+Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point deadline) {
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};
   if (scene.renderer == RendererKind::reference) {
     // The exact CPU ray caster: no GL, the same Image.
     const auto start = Clock::now();
-    Image image = render_reference(scene);
+    Image image = render_reference(scene, {.deadline = deadline});
     out.timings.render_ms = ms_since(start);
     return image;
   }

@@ -10,6 +10,7 @@
 
 #include "api/limits.h"
 #include "api/scene.h"
+#include "renderer/clock.h"
 
 namespace glint {
 
@@ -84,8 +85,11 @@ class Renderer {
   Limits gl_limits() const;
 
   // Renders a validated scene. The format of the returned Image follows
-  // scene.format. Throws glint::Error on an environment failure.
-  Image render(const Scene& scene, RenderStats* stats = nullptr);
+  // scene.format. Throws glint::Error on an environment failure, and
+  // DeadlineExceeded (renderer/reference_renderer.h) when a reference render
+  // reaches `deadline` (a GL draw is not interrupted).
+  Image render(const Scene& scene, RenderStats* stats = nullptr,
+               Clock::time_point deadline = Clock::time_point::max());
 
   // Compiles the programs of the common scenes and draws each once (llvmpipe
   // builds its shader variants at the first draw, not at link time), so

@@ -3,20 +3,23 @@
 // setting of the output (format, pngCompression resolved, renderer).
 #pragma once
 
-#include <array>
-#include <cstdint>
 #include <string>
 #include <string_view>
 
+#include "renderer/renderer.h"
+#include "renderer/sha256.h"
+
 namespace glint {
 
-// SHA-256 (FIPS 180-4) of the bytes.
-std::array<std::uint8_t, 32> sha256(std::string_view bytes);
-std::string to_hex(const std::uint8_t* bytes, std::size_t count);
+// What makes a worker's bytes its own beyond the scene: GL_RENDERER and
+// GL_VERSION from its hello. Replicas on different drivers (llvmpipe here,
+// a GPU's driver there) may rasterize the same scene differently, so they
+// must never share a strong tag.
+std::string renderer_identity(const GlInfo& gl);
 
 // "\"<32 hex digits>\"": the first 128 bits of SHA-256 over the canonical
-// scene text and the glint version.
-std::string image_etag(std::string_view canonical_scene);
+// scene text, the glint version and the renderer's identity.
+std::string image_etag(std::string_view canonical_scene, std::string_view identity);
 
 // RFC 9110 §13.1.2: does an If-None-Match value ("*", or a list of tags,
 // weak or strong) match this tag? Weak comparison, as the RFC asks.

@@ -1,15 +1,15 @@
 // A bounded in-memory cache of encoded images, least recently used first out,
-// bounded by the bytes it holds. Keys are ETags (server/etag.h), so
-// equivalent scenes share an entry. Thread-safe.
+// bounded by the bytes it holds (renderer/lru_cache.h). Keys are ETags
+// (server/etag.h), so equivalent scenes share an entry. Thread-safe.
 #pragma once
 
 #include <cstdint>
-#include <list>
 #include <memory>
 #include <mutex>
 #include <string>
-#include <unordered_map>
 #include <vector>
+
+#include "renderer/lru_cache.h"
 
 namespace glint {
 
@@ -21,7 +21,7 @@ struct CachedImage {
 
 class ImageCache {
  public:
-  explicit ImageCache(std::size_t max_bytes) : max_bytes_(max_bytes) {}
+  explicit ImageCache(std::size_t max_bytes) : images_(max_bytes) {}
 
   // nullptr on a miss; counts the hit or miss unless told not to (a second
   // look for the same request).
@@ -31,19 +31,13 @@ class ImageCache {
 
   std::size_t bytes() const;
   std::size_t entries() const;
-  std::size_t max_bytes() const { return max_bytes_; }
+  std::size_t max_bytes() const { return images_.max_bytes(); }
   std::uint64_t hits() const;
   std::uint64_t misses() const;
 
  private:
-  using Entry = std::pair<std::string, std::shared_ptr<const CachedImage>>;
-  void evict_to(std::size_t budget);  // mutex_ held
-
-  const std::size_t max_bytes_;
   mutable std::mutex mutex_;
-  std::list<Entry> recency_;  // most recently used first
-  std::unordered_map<std::string, std::list<Entry>::iterator> index_;
-  std::size_t bytes_ = 0;
+  LruCache<std::string, std::shared_ptr<const CachedImage>> images_;
   std::uint64_t hits_ = 0, misses_ = 0;
 };
 

@@ -1,9 +1,11 @@
 #include "server/image_source.h"
 
 #include <cctype>
+#include <cmath>
 
 #include "renderer/clock.h"
 #include "renderer/image_io.h"
+#include "renderer/reference_renderer.h"
 #include "server/request_context.h"
 #include "server/service.h"
 
@@ -65,9 +67,31 @@ void RenderFlights::land(const std::string& key, const std::shared_ptr<std::prom
   lead->set_value(result);
 }
 
-SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, ImageFormat format,
+std::string reference_cost_refusal(const Scene& scene, double budget) {
+  if (scene.renderer != RendererKind::reference) return {};
+  const ReferenceCost cost = estimate_reference_cost(scene);
+  if (cost.units() <= budget) return {};
+  const auto millions = [](double units) { return std::to_string(static_cast<long long>(std::ceil(units / 1e6))); };
+  return "a reference render of this scene is estimated at " + millions(cost.units()) +
+         "M work units (width x height x 64 sub-samples = " + millions(cost.rays) + "M rays, x " +
+         std::to_string(static_cast<long long>(std::ceil(cost.per_ray))) +
+         " per ray for its objects and lights), over this server's budget of " + millions(budget) +
+         "M (--max-reference-cost); reduce width and height, the number of objects or triangles, "
+         "or the lights, or use \"renderer\": \"gl\"";
+}
+
+SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, const Scene& scene,
                         Clock::time_point deadline) {
   SceneImage result;
+  if (std::string refusal = reference_cost_refusal(scene, static_cast<double>(service.options.max_reference_cost));
+      !refusal.empty()) {
+    result.outcome.status = RenderOutcome::Status::too_costly;
+    result.outcome.error = std::move(refusal);
+    return result;
+  }
+  const ImageFormat format = scene.format;
+  const RenderClass render_class =
+      scene.renderer == RendererKind::reference ? RenderClass::reference : RenderClass::gl;
   const auto cached = [&](bool counted) {
     result.image = service.cache.find(etag, counted);
     if (result.image) result.source = ImageSourceKind::cache;
@@ -99,7 +123,7 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
     return result;
   }
   try {
-    RenderOutcome outcome = service.pool->render(std::move(canonical), deadline);
+    RenderOutcome outcome = service.pool->render(std::move(canonical), deadline, render_class);
     if (outcome.status == RenderOutcome::Status::ok) {
       auto image = std::make_shared<CachedImage>();
       image->bytes = std::move(outcome.image);
@@ -128,6 +152,11 @@ ProblemDetails problem_for_outcome(const RenderOutcome& outcome, int deadline_ms
                           outcome.error + " (" + std::to_string(deadline_ms) + " ms)", 1);
     case Status::shutting_down:
       return make_problem(503, "shutting_down", "Shutting down", outcome.error, 1);
+    case Status::too_costly: {
+      ProblemDetails problem = make_problem(422, "reference_too_costly", "Reference render too costly", outcome.error);
+      problem.errors.push_back({"/renderer", "reference_too_costly", outcome.error});
+      return problem;
+    }
     case Status::worker_crashed:
       return make_problem(500, "worker_crashed", "Render worker crashed",
                           outcome.error + "; the worker was replaced and the server keeps serving");

@@ -53,14 +53,21 @@ class RenderFlights {
   std::map<std::string, std::shared_future<SceneImage>> flights_;
 };
 
+// Why a reference render of the scene is refused before any work: its
+// estimated cost (renderer/reference_renderer.h) over the server's budget
+// (--max-reference-cost). Empty when it is not a reference render or fits.
+std::string reference_cost_refusal(const Scene& scene, double budget);
+
 // The image of a validated scene whose canonical text and ETag are given:
 // from the cache, from a render of the same ETag already in flight, or
-// rendered by a worker (and then cached). Never throws.
-SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, ImageFormat format,
+// rendered by a worker (and then cached). A reference render over the cost
+// budget is refused first (outcome too_costly), whether cached or not, so the
+// same request always gets the same answer. Never throws.
+SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, const Scene& scene,
                         Clock::time_point deadline);
 
 // The problem+json for a render that failed (503 queue full, deadline or
-// shutdown; 500 worker crash or render failure).
+// shutdown; 500 worker crash or render failure; 422 too costly).
 ProblemDetails problem_for_outcome(const RenderOutcome& outcome, int deadline_ms);
 
 // Adds the outcome's step timings to the request's Server-Timing and, for a

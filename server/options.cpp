@@ -82,6 +82,8 @@ const std::vector<Flag>& flags() {
        }},
       {"deadline-ms", "most milliseconds a render request may take, queue included (default 30000)",
        integer(&ServeOptions::deadline_ms, 1, 3'600'000)},
+      {"max-reference-cost", "most work units (~100 ns of one core) a reference render may be estimated at (default 500000000)",
+       integer(&ServeOptions::max_reference_cost, 1, std::int64_t{1} << 50)},
       {"http-threads", "requests handled at once; slow clients hold none (default 128)",
        integer(&ServeOptions::http_threads, 4, 10000)},
       {"max-connections", "client connections open at once; past it 503 (default 1024, below the fd limit)",

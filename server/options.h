@@ -28,6 +28,9 @@ struct ServeOptions {
   std::string web_root;  // empty: <source>/web if it exists, else ./web
   LogFormat log_format = LogFormat::text;
   int deadline_ms = 30'000;
+  // Work units (renderer/reference_renderer.h, ReferenceCost) a reference
+  // render may be estimated at; over it: 422 reference_too_costly.
+  std::int64_t max_reference_cost = 500'000'000;
   int http_threads = 128;  // complete requests handled at once (slow clients hold none)
   // The connection guard (server/connection_guard.h): what one connection may cost.
   int max_connections = 1024;  // open at once; past it: 503 too_many_connections (clamped below the fd limit)

@@ -196,22 +196,24 @@ RenderResponse decode_render_response(std::string_view payload) {
                                       [](auto& io, auto& m) { visit_render_response(io, m); });
 }
 
-bool write_frame(int fd, std::string_view encoded) {
-  if (encoded.size() > kMaxFrameBytes) throw Error("protocol: frame too large");
+bool write_frame(int fd, std::string_view encoded, std::uint32_t max_bytes) {
+  if (encoded.size() > max_bytes)
+    throw Error("protocol: a frame of " + std::to_string(encoded.size()) + " bytes is over the limit of " +
+                std::to_string(max_bytes));
   char header[4];
   auto size = static_cast<std::uint32_t>(encoded.size());
   for (int i = 0; i < 4; ++i) header[i] = static_cast<char>((size >> (8 * i)) & 0xff);
   return write_all(fd, header, sizeof header) && write_all(fd, encoded.data(), encoded.size());
 }
 
-std::optional<Frame> read_frame(int fd) {
+std::optional<Frame> read_frame(int fd, std::uint32_t max_bytes) {
   char header[4];
   std::size_t got = read_all(fd, header, sizeof header);
   if (got == 0) return std::nullopt;
   if (got < sizeof header) throw Error("protocol: truncated frame header");
   std::uint32_t size = 0;
   for (int i = 0; i < 4; ++i) size |= std::uint32_t{static_cast<std::uint8_t>(header[i])} << (8 * i);
-  if (size == 0 || size > kMaxFrameBytes) throw Error("protocol: bad frame length " + std::to_string(size));
+  if (size == 0 || size > max_bytes) throw Error("protocol: bad frame length " + std::to_string(size));
   std::string payload(size, '\0');
   if (read_all(fd, payload.data(), size) < size) throw Error("protocol: truncated frame");
   Frame frame{static_cast<MessageType>(static_cast<std::uint8_t>(payload[0])), std::move(payload)};

@@ -65,10 +65,11 @@ RenderResponse decode_render_response(std::string_view payload);
 
 // Blocking frame I/O on a stream socket. write_frame sends the header and
 // payload (`encoded` is what encode() returned: type byte + fields) and
-// returns false if the peer is gone. read_frame returns nullopt on a clean
-// EOF before a frame starts and throws glint::Error on a short or oversized
-// frame or a read error.
-bool write_frame(int fd, std::string_view encoded);
-std::optional<Frame> read_frame(int fd);
+// returns false if the peer is gone; it throws glint::Error, sending
+// nothing, for a frame over `max_bytes`. read_frame returns nullopt on a
+// clean EOF before a frame starts and throws glint::Error on a short or
+// oversized frame or a read error.
+bool write_frame(int fd, std::string_view encoded, std::uint32_t max_bytes = kMaxFrameBytes);
+std::optional<Frame> read_frame(int fd, std::uint32_t max_bytes = kMaxFrameBytes);
 
 }  // namespace glint::protocol

@@ -60,7 +60,7 @@ class RenderRoute {
 
     const Scene& scene = *parsed.scene;
     std::string canonical = canonical_text(scene);
-    std::string etag = image_etag(canonical);
+    std::string etag = image_etag(canonical, service_.renderer_identity());
     if (req.has_header("If-None-Match") && if_none_match_matches(req.get_header_value("If-None-Match"), etag)) {
       res.status = 304;
       res.set_header("ETag", etag);
@@ -68,7 +68,7 @@ class RenderRoute {
       return;
     }
     Clock::time_point deadline = context.start + std::chrono::milliseconds(service_.options.deadline_ms);
-    SceneImage result = obtain_image(service_, etag, std::move(canonical), scene.format, deadline);
+    SceneImage result = obtain_image(service_, etag, std::move(canonical), scene, deadline);
     context.cache = cache_label(result.source);
     record_timings(service_, context, result);
     if (!result.image) return send_problem(res, problem_for_outcome(result.outcome, service_.options.deadline_ms));

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "server/etag.h"
+
 namespace glint {
 
 Limits Service::limits() const {
@@ -14,9 +16,14 @@ Limits Service::limits() const {
     limits.max_width = std::min(limits.max_width, gl.max_width);
     limits.max_height = std::min(limits.max_height, gl.max_height);
     limits.max_pixels = std::min(limits.max_pixels, gl.max_pixels);
-    limits.max_samples = gl.max_samples;
+    limits.max_samples = std::min(limits.max_samples, gl.max_samples);
   }
   return limits;
+}
+
+std::string Service::renderer_identity() const {
+  const std::optional<protocol::Hello> hello = pool ? pool->hello() : std::nullopt;
+  return hello ? glint::renderer_identity(hello->gl) : std::string();
 }
 
 GaugeSnapshot Service::gauges() const {

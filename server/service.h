@@ -27,6 +27,9 @@ struct Service {
 
   // The validator's limits: the flags, narrowed by what the GL reported.
   Limits limits() const;
+  // The workers' renderer_identity() (server/etag.h), part of every ETag;
+  // empty until a worker has said hello.
+  std::string renderer_identity() const;
   GaugeSnapshot gauges() const;
 };
 

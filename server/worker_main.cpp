@@ -17,6 +17,7 @@
 #include "renderer/clock.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
+#include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
 #include "server/protocol.h"
 
@@ -52,15 +53,24 @@ protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
     response.error = to_string(parsed.problems.front());
     return response;
   }
+  // The deadline on this process's steady clock, for a cooperative stop.
+  Clock::time_point deadline = Clock::time_point::max();
+  if (request.deadline_unix_ms != 0)
+    deadline = Clock::now() + std::chrono::milliseconds(request.deadline_unix_ms - unix_ms_now());
   try {
     RenderStats stats;
-    Image image = renderer.render(*parsed.scene, &stats);
+    Image image = renderer.render(*parsed.scene, &stats, deadline);
     Clock::time_point encode_start = Clock::now();
     response.image = encode_image(image, EncodeOptions{parsed.scene->png_compression});
     response.encode_ms = ms_since(encode_start);
     response.triangles = stats.triangles;
     response.render_ms = stats.timings.render_ms;
     response.readback_ms = stats.timings.readback_ms;
+  } catch (const DeadlineExceeded& error) {
+    response = {};
+    response.id = request.id;
+    response.status = protocol::RenderStatus::too_late;
+    response.error = error.what();
   } catch (const std::exception& error) {
     response = {};
     response.id = request.id;
@@ -68,6 +78,22 @@ protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
     response.error = error.what();
   }
   return response;
+}
+
+// The response as a frame; one that cannot be a frame (an image over the
+// frame limit) becomes a render_failed answer saying so, never an exit.
+std::string encode_response(const protocol::RenderResponse& response) {
+  try {
+    std::string encoded = protocol::encode(response);
+    if (encoded.size() <= protocol::kMaxFrameBytes) return encoded;
+  } catch (const std::exception&) {  // a field over the limit
+  }
+  protocol::RenderResponse failed;
+  failed.id = response.id;
+  failed.status = protocol::RenderStatus::render_failed;
+  failed.error = "the encoded image is " + std::to_string(response.image.size()) +
+                 " bytes, over the worker frame limit of " + std::to_string(protocol::kMaxFrameBytes);
+  return protocol::encode(failed);
 }
 
 }  // namespace
@@ -110,7 +136,7 @@ int run_worker_command(int /*argc*/, char** /*argv*/) {
   try {
     while (std::optional<protocol::Frame> frame = protocol::read_frame(kWorkerFd)) {
       protocol::RenderRequest request = protocol::decode_render_request(frame->payload);
-      if (!protocol::write_frame(kWorkerFd, protocol::encode(render_one(*renderer, limits, request)))) break;
+      if (!protocol::write_frame(kWorkerFd, encode_response(render_one(*renderer, limits, request)))) break;
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid), error.what());

@@ -24,6 +24,11 @@ namespace {
 constexpr auto kHelloTimeout = std::chrono::seconds(60);
 constexpr auto kIdleCheck = std::chrono::milliseconds(200);
 constexpr auto kRestartBackoff = std::chrono::seconds(1);
+// A reference render checks the deadline itself and answers within a pixel's
+// time of it: its worker is given this long past the deadline to say so
+// before it is killed. A GL draw cannot be interrupted: its worker is killed
+// at the deadline.
+constexpr auto kCooperativeGrace = std::chrono::milliseconds(500);
 
 // Waits until fd is readable (or hung up) or the time point passes.
 bool wait_readable(int fd, Clock::time_point until) {
@@ -67,6 +72,7 @@ RenderOutcome failure(RenderOutcome::Status status, std::string error) {
 
 struct WorkerPool::Job {
   std::string scene_text;
+  RenderClass render_class = RenderClass::gl;
   Clock::time_point enqueued, deadline;
   std::mutex mutex;
   std::condition_variable finished;
@@ -79,12 +85,15 @@ struct WorkerPool::Slot {
   pid_t pid = 0;
   int fd = -1;
   bool ready = false, busy = false, died = false;
+  bool reference = false;  // busy with a reference render (counted in reference_in_flight_)
   std::uint64_t renders = 0;
   std::thread thread;
 };
 
 WorkerPool::WorkerPool(WorkerPoolOptions options) : options_(std::move(options)) {
-  for (int i = 0; i < std::max(1, options_.workers); ++i) {
+  const int workers = std::max(1, options_.workers);
+  max_reference_ = options_.max_reference > 0 ? std::min(options_.max_reference, workers) : (workers + 1) / 2;
+  for (int i = 0; i < workers; ++i) {
     slots_.push_back(std::make_unique<Slot>());
     slots_.back()->index = i;
   }
@@ -93,9 +102,10 @@ WorkerPool::WorkerPool(WorkerPoolOptions options) : options_(std::move(options))
 
 WorkerPool::~WorkerPool() { shutdown(); }
 
-RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadline) {
+RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadline, RenderClass render_class) {
   auto job = std::make_shared<Job>();
   job->scene_text = std::move(scene_text);
+  job->render_class = render_class;
   job->enqueued = Clock::now();
   job->deadline = deadline;
   {
@@ -132,28 +142,39 @@ RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadl
 void WorkerPool::finish(Job& job, RenderOutcome outcome) {
   {
     std::lock_guard lock(job.mutex);
+    if (job.done) return;
     job.outcome = std::move(outcome);
     job.done = true;
   }
   job.finished.notify_all();
 }
 
+// A slot thread's body: nothing may escape it (an exception leaving a
+// std::thread is std::terminate, the whole server). serve_job() fails only
+// its own request; anything else here replaces the worker after a pause.
 void WorkerPool::run_slot(Slot& slot) {
   for (;;) {
     {
       std::lock_guard lock(mutex_);
       if (stopping_) return;
     }
-    if (!start_worker(slot)) {
-      std::unique_lock lock(mutex_);
-      queue_changed_.wait_for(lock, kRestartBackoff, [&] { return stopping_; });
-      continue;
+    bool started = false;
+    try {
+      started = start_worker(slot);
+      if (started) {
+        while (std::shared_ptr<Job> job = next_job(slot)) {
+          serve_job(slot, job);
+          if (slot.died) break;
+        }
+        stop_worker(slot, slot.died);
+        continue;
+      }
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "glint serve: worker slot %d: %s; replacing its worker\n", slot.index, error.what());
+      stop_worker(slot, true);
     }
-    while (std::shared_ptr<Job> job = next_job(slot)) {
-      serve_job(slot, job);
-      if (slot.died) break;
-    }
-    stop_worker(slot, slot.died);
+    std::unique_lock lock(mutex_);
+    queue_changed_.wait_for(lock, kRestartBackoff, [&] { return stopping_; });
   }
 }
 
@@ -256,17 +277,56 @@ std::shared_ptr<WorkerPool::Job> WorkerPool::next_job(Slot& slot) {
       ++restarts_;
       return nullptr;
     }
-    if (!queue_.empty()) {
-      std::shared_ptr<Job> job = std::move(queue_.front());
-      queue_.pop_front();
+    // The first job in the queue this slot may take: a reference render
+    // waits while max_reference_ workers render reference; GL ones pass it.
+    auto eligible = std::find_if(queue_.begin(), queue_.end(), [&](const std::shared_ptr<Job>& job) {
+      return job->render_class != RenderClass::reference || reference_in_flight_ < max_reference_;
+    });
+    if (eligible != queue_.end()) {
+      std::shared_ptr<Job> job = std::move(*eligible);
+      queue_.erase(eligible);
       slot.busy = true;
+      if (job->render_class == RenderClass::reference) {
+        slot.reference = true;
+        peak_reference_in_flight_ = std::max(peak_reference_in_flight_, ++reference_in_flight_);
+      }
       return job;
     }
     queue_changed_.wait_for(lock, kIdleCheck);
   }
 }
 
-void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
+void WorkerPool::release_slot(Slot& slot) {
+  slot.busy = false;
+  if (slot.reference) {
+    slot.reference = false;
+    --reference_in_flight_;
+    queue_changed_.notify_all();  // a waiting reference render may go now
+  }
+}
+
+void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& job) {
+  std::string error;
+  try {
+    return serve_job_unguarded(slot, job);
+  } catch (const std::exception& caught) {
+    error = caught.what();
+  } catch (...) {
+    error = "an unknown exception";
+  }
+  // Whatever it was, the worker's state is unknown: it is replaced, and
+  // only this request fails (a no-op if it was already answered).
+  std::fprintf(stderr, "glint serve: serving a render failed: %s\n", error.c_str());
+  slot.died = true;
+  {
+    std::lock_guard lock(mutex_);
+    ++restarts_;
+    release_slot(slot);
+  }
+  finish(*job, failure(RenderOutcome::Status::render_failed, "the server failed to serve the render: " + error));
+}
+
+void WorkerPool::serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   Job& job = *shared_job;
   Clock::time_point started = Clock::now();
   RenderOutcome outcome;
@@ -279,7 +339,7 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
     {
       std::lock_guard lock(mutex_);
       if (slot.died) ++restarts_;
-      slot.busy = false;
+      release_slot(slot);
       ++slot.renders;
     }
     finish(job, std::move(outcome));
@@ -288,27 +348,37 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
     return done(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
 
   protocol::RenderRequest request{next_id_++, job.scene_text, to_unix_ms(job.deadline)};
-  if (!protocol::write_frame(slot.fd, protocol::encode(request))) {
+  std::string request_frame;
+  try {
+    request_frame = protocol::encode(request);
+    if (request_frame.size() > options_.max_frame_bytes)
+      throw Error("the render request is " + std::to_string(request_frame.size()) + " bytes, over the worker frame limit of " +
+                  std::to_string(options_.max_frame_bytes));
+  } catch (const std::exception& error) {  // nothing was sent: the worker stays
+    return done(RenderOutcome::Status::render_failed, error.what());
+  }
+  if (!protocol::write_frame(slot.fd, request_frame, options_.max_frame_bytes)) {
     // The worker died while idle, before it took the request: the request
     // goes back to the front of the queue for the replacement (or another).
     slot.died = true;
     {
       std::lock_guard lock(mutex_);
       ++restarts_;
-      slot.busy = false;
+      release_slot(slot);
       queue_.push_front(shared_job);
     }
     queue_changed_.notify_one();
     return;
   }
-  if (!wait_readable(slot.fd, job.deadline)) {
+  const bool cooperative = job.render_class == RenderClass::reference;
+  if (!wait_readable(slot.fd, job.deadline + (cooperative ? kCooperativeGrace : Clock::duration::zero()))) {
     slot.died = true;  // run_slot kills and replaces it
     return done(RenderOutcome::Status::deadline_exceeded,
                 "the render overran the request's deadline; its worker was replaced");
   }
   protocol::RenderResponse response;
   try {
-    std::optional<protocol::Frame> frame = protocol::read_frame(slot.fd);
+    std::optional<protocol::Frame> frame = protocol::read_frame(slot.fd, protocol::kMaxFrameBytes);
     if (!frame) throw Error("the render worker exited while rendering");
     response = protocol::decode_render_response(frame->payload);
     if (response.id != request.id) throw Error("the render worker answered another request");
@@ -323,8 +393,9 @@ void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   outcome.image = std::move(response.image);
   switch (response.status) {
     case protocol::RenderStatus::ok: return done(RenderOutcome::Status::ok, "");
-    case protocol::RenderStatus::too_late:
-      return done(RenderOutcome::Status::deadline_exceeded, "the request's deadline passed before it was rendered");
+    case protocol::RenderStatus::too_late:  // the worker stopped by itself: it stays
+      return done(RenderOutcome::Status::deadline_exceeded,
+                  response.error.empty() ? "the request's deadline passed before it was rendered" : response.error);
     case protocol::RenderStatus::invalid_scene:
     case protocol::RenderStatus::render_failed:
       return done(RenderOutcome::Status::render_failed, response.error);
@@ -362,6 +433,16 @@ std::size_t WorkerPool::queue_depth() const {
 int WorkerPool::in_flight() const {
   std::lock_guard lock(mutex_);
   return static_cast<int>(std::count_if(slots_.begin(), slots_.end(), [](const auto& slot) { return slot->busy; }));
+}
+
+int WorkerPool::reference_in_flight() const {
+  std::lock_guard lock(mutex_);
+  return reference_in_flight_;
+}
+
+int WorkerPool::peak_reference_in_flight() const {
+  std::lock_guard lock(mutex_);
+  return peak_reference_in_flight_;
 }
 
 std::uint64_t WorkerPool::restarts() const {

@@ -1,6 +1,9 @@
 // The render workers: N `glint worker` processes, each fed by one slot thread
 // here, all pulling from one bounded queue. A worker that crashes, or overruns
 // a request's deadline, is killed and replaced; only its own request fails.
+// Reference renders (seconds of CPU each) take at most `max_reference`
+// workers at once: the others wait in the queue while GL renders behind them
+// go first, so a burst of heavy requests never starves the light ones.
 #pragma once
 
 #include <sys/types.h>
@@ -23,7 +26,8 @@
 namespace glint {
 
 struct RenderOutcome {
-  enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down };
+  // too_costly: refused before any work (obtain_image(), 422); never from the pool.
+  enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down, too_costly };
   Status status = Status::ok;
   std::string error;
   double queue_ms = 0, render_ms = 0, readback_ms = 0, encode_ms = 0;
@@ -38,9 +42,13 @@ struct WorkerStatus {
   std::uint64_t renders = 0;
 };
 
+enum class RenderClass { gl, reference };
+
 struct WorkerPoolOptions {
   int workers = 1;
   std::size_t queue_capacity = 64;  // requests waiting for a worker
+  int max_reference = 0;  // workers rendering reference at once; 0: ceil(workers / 2)
+  std::uint32_t max_frame_bytes = protocol::kMaxFrameBytes;  // a request frame over it is refused (500)
   std::string executable = "/proc/self/exe";
   std::vector<std::string> arguments{"glint", "worker"};  // argv[0] included
   // (posix_spawn runs `executable` with exactly these as argv)
@@ -55,7 +63,8 @@ class WorkerPool {
 
   // Blocks until the scene is rendered or has failed; never throws.
   // scene_text: canonical_text() of a validated scene.
-  RenderOutcome render(std::string scene_text, Clock::time_point deadline);
+  RenderOutcome render(std::string scene_text, Clock::time_point deadline,
+                       RenderClass render_class = RenderClass::gl);
 
   bool ready() const;  // every worker has said hello
   std::optional<protocol::Hello> hello() const;  // the latest successful hello
@@ -64,6 +73,10 @@ class WorkerPool {
   std::size_t queue_depth() const;
   std::size_t queue_capacity() const { return options_.queue_capacity; }
   int in_flight() const;            // requests a worker is rendering now
+  int reference_in_flight() const;  // of which reference renders
+  int max_reference() const { return max_reference_; }
+  // The most reference renders that were ever in flight at once (<= max_reference()).
+  int peak_reference_in_flight() const;
   std::uint64_t restarts() const;   // workers replaced after a crash or overrun
 
   // Fails what is still queued, lets running renders finish, closes the
@@ -78,9 +91,13 @@ class WorkerPool {
   void stop_worker(Slot& slot, bool kill_it);
   std::shared_ptr<Job> next_job(Slot& slot);
   void serve_job(Slot& slot, const std::shared_ptr<Job>& job);
-  void finish(Job& job, RenderOutcome outcome);
+  void release_slot(Slot& slot);  // mutex_ held
+  void serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& job);
+  void finish(Job& job, RenderOutcome outcome);  // the first outcome wins
 
   WorkerPoolOptions options_;
+  int max_reference_ = 1;
+  int reference_in_flight_ = 0, peak_reference_in_flight_ = 0;  // mutex_
   mutable std::mutex mutex_;
   std::condition_variable queue_changed_;
   std::deque<std::shared_ptr<Job>> queue_;

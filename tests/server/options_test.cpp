@@ -31,6 +31,13 @@ TEST(ServeOptions, PngCompressionFromFlagOrEnvironmentWithinZeroToNine) {
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--png-compression", "-1"})));
 }
 
+TEST(ServeOptions, MaxReferenceCostFromFlagOrEnvironment) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).max_reference_cost, 500'000'000);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--max-reference-cost", "1000"})).max_reference_cost, 1000);
+  EXPECT_EQ(std::get<ServeOptions>(parse({}, {{"GLINT_MAX_REFERENCE_COST", "7"}})).max_reference_cost, 7);
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-reference-cost", "0"})));
+}
+
 TEST(ServeOptions, FlagsBeatEnvironmentBeatsDefaults) {
   ServeOptions options = std::get<ServeOptions>(
       parse({"--port", "9000", "--max-body=1024", "--log-format", "json"},
