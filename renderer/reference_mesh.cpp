@@ -60,15 +60,19 @@ struct RaySlabs {
 // The user's mesh keeps its double positions and normals (tessellate()
 // rounds them to float for GL; its triangle list and computed normals are
 // used as they are). Every other shape is tessellate()'s, float-exact.
-TriangleMesh::TriangleMesh(const Shape& shape)
+TriangleMesh::TriangleMesh(const Shape& shape, const glm::dmat3& normal_matrix)
     : reversed_winding_(shape.kind == ShapeKind::teapot) {
   const MeshData mesh = tessellate(shape);
   const bool user = shape.kind == ShapeKind::mesh;
   const auto position = [&](std::uint32_t i) {
     return user ? vec3_at(shape.positions, i) : vec3_at(mesh.positions, i);
   };
+  // n / |normal_matrix n|: unit once in eye space; a zero normal stays zero.
   const auto normal = [&](std::uint32_t i) {
-    return user && !shape.normals.empty() ? vec3_at(shape.normals, i) : vec3_at(mesh.normals, i);
+    const glm::dvec3 n = rescaled(user && !shape.normals.empty() ? vec3_at(shape.normals, i)
+                                                                 : vec3_at(mesh.normals, i));
+    const double eye_length = length_of(normal_matrix * n);
+    return eye_length > 0 && std::isfinite(eye_length) ? n / eye_length : n;
   };
   triangles_.reserve(mesh.triangle_count());
   for (std::size_t i = 0; i + 2 < mesh.indices.size(); i += 3) {

@@ -45,11 +45,15 @@ int solve_quadratic(double a, double b, double c, double roots[2]);
 
 // Every shape drawn as triangles (cube, the GLUT polyhedra, teapot, mesh):
 // the triangles of tessellate(shape) in double, under a bounding volume
-// hierarchy. Normals are interpolated barycentrically (the vertex normals of
-// the faceted solids are their face normals, so that is exact for them).
+// hierarchy. Normals are interpolated barycentrically as the GL path
+// interpolates them (the vertex normals of the faceted solids are their face
+// normals, so that is exact for them): each vertex normal is stored divided
+// by the length `normal_matrix` gives it, so that the interpolated normal,
+// carried to eye space by normal_matrix, is the interpolation of unit
+// eye-space vertex normals (GL_NORMALIZE per vertex, docs/LIGHTING.md).
 class TriangleMesh {
  public:
-  explicit TriangleMesh(const Shape& shape);
+  TriangleMesh(const Shape& shape, const glm::dmat3& normal_matrix);
   std::optional<Hit> intersect(const Ray& ray) const;
   std::size_t triangle_count() const { return triangles_.size(); }
 

@@ -1,6 +1,7 @@
 // Fragment stage: with per-vertex shade models it picks the interpolated (or
 // flat) colour for the side facing the viewer; with `phong` it lights the
-// fragment from the interpolated eye-space position and renormalized normal.
+// fragment from the interpolated eye-space position and the interpolated
+// unit vertex normals, renormalized.
 #if FLAT
 #define SHADE flat
 #else

@@ -30,13 +30,16 @@ SHADE out vec3 v_back_secondary;
 void main() {
   vec4 position_eye = u_modelview * vec4(a_position, 1.0);
   gl_Position = u_mvp * vec4(a_position, 1.0);
-  vec3 normal_eye = u_normal_matrix * a_normal;
+  // GL_NORMALIZE, per vertex: the unit eye-space normal. With phong these
+  // unit normals are what is interpolated (and renormalized per fragment),
+  // so a vertex normal's length -- a mesh's own, or what a non-uniform
+  // scale makes of it -- never weights the interpolation (docs/LIGHTING.md).
+  vec3 n = safe_normalize(u_normal_matrix * a_normal);
 #if PER_FRAGMENT
   v_position_eye = position_eye.xyz / position_eye.w;
-  v_normal_eye = normal_eye;
+  v_normal_eye = n;
 #else
   vec3 position = position_eye.xyz / position_eye.w;
-  vec3 n = safe_normalize(normal_eye);  // GL_NORMALIZE
   LitColor front = light_point(position, n, 0);
   v_front_primary = front.primary;
   v_front_secondary = front.secondary;
