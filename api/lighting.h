@@ -1,5 +1,5 @@
 // The OpenGL 2.1 lighting equation in double precision on the CPU (GL 2.1
-// spec §2.14.1, shared/GL-LIGHTING.md), and the eye-space light setup that
+// spec §2.14.1, docs/LIGHTING.md), and the eye-space light setup that
 // the GL renderer uploads as uniforms. The GLSL path (renderer/shaders/
 // lighting.glsl) is tested against light_point() here.
 #pragma once

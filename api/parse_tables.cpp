@@ -1,4 +1,4 @@
-// The contract's tables (shared/SCENE-V1.md, shared/GL-LIGHTING.md): every key
+// The contract's tables (docs/SCENE.md, docs/LIGHTING.md): every key
 // of every JSON object, its type, range, enum values, GL name and meaning,
 // bound to the model member it fills. A table, so longer than most files.
 #include <cassert>

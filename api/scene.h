@@ -1,10 +1,10 @@
 // The scene model: a plain, fully-defaulted description of what to render.
 //
 // This is the neutral form that the parser (api/parse.h) produces from the
-// JSON contract in shared/SCENE-V1.md, and that every consumer reads: the GL
+// JSON contract in docs/SCENE.md, and that every consumer reads: the GL
 // renderer, the CPU evaluation in the tests, the canonical form (ETag), the
 // OpenAPI schema and the web page's limits. Defaults are OpenGL 2.1's initial
-// fixed-function state (GL 2.1 spec Table 2.10) unless SCENE-V1.md says
+// fixed-function state (GL 2.1 spec Table 2.10) unless docs/SCENE.md says
 // otherwise. No GL, no HTTP here.
 #pragma once
 
@@ -93,7 +93,7 @@ enum class ShapeKind {
 };
 
 // Every shape's parameters in one struct; the parser fills the defaults of
-// the shape's kind (SCENE-V1.md's shape table) and leaves the rest as here.
+// the shape's kind (docs/SCENE.md's shape table) and leaves the rest as here.
 struct Shape {
   ShapeKind kind = ShapeKind::sphere;
   double radius = 1;        // sphere, cylinder
@@ -116,7 +116,7 @@ struct Shape {
   friend bool operator==(const Shape&, const Shape&) = default;
 };
 
-// A shape of the kind with the defaults of SCENE-V1.md's shape table.
+// A shape of the kind with the defaults of docs/SCENE.md's shape table.
 Shape default_shape(ShapeKind kind);
 
 struct TransformStep {

@@ -241,7 +241,7 @@ json scene_json_schema(const Limits& limits) {
   schema["$id"] = "urn:glint:scene:v1";
   schema["title"] = "glint scene, version 1";
   schema["description"] =
-      "A lit scene for glint's OpenGL 2.1 fixed-function renderer (shared/SCENE-V1.md). Every "
+      "A lit scene for glint's OpenGL 2.1 fixed-function renderer (docs/SCENE.md). Every "
       "field is optional and takes GL's default; unknown fields are errors.";
   schema["$defs"] = definitions(limits);
   return schema;
