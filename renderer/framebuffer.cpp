@@ -4,6 +4,7 @@
 #include <string>
 
 #include "renderer/error.h"
+#include "renderer/renderer.h"
 
 namespace glint {
 namespace {
@@ -77,6 +78,11 @@ std::size_t framebuffer_bytes(const FramebufferSpec& spec) {
   const std::size_t pixels = static_cast<std::size_t>(spec.width) * static_cast<std::size_t>(spec.height);
   const std::size_t samples = static_cast<std::size_t>(std::max(spec.samples, 1));
   return pixels * (samples * (color + 4) + (samples > 1 ? color : 0));
+}
+
+std::size_t render_target_bytes(const Scene& scene) {
+  if (scene.renderer == RendererKind::reference) return 0;
+  return framebuffer_bytes({scene.width, scene.height, scene.samples, scene.format});
 }
 
 std::size_t FramebufferSpecHash::operator()(const FramebufferSpec& spec) const {

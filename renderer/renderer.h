@@ -72,6 +72,12 @@ struct RenderStats {
   RenderTimings timings;
 };
 
+// The bytes of the render target a GL render of the scene allocates (colour
+// and depth per sample, and the resolve target): framebuffer_bytes() of
+// renderer/framebuffer.h, for a server to refuse before any work what would
+// not fit its memory. The reference renderer allocates no render target.
+std::size_t render_target_bytes(const Scene& scene);
+
 class Renderer {
  public:
   explicit Renderer(const RendererOptions& options = {});  // throws glint::Error

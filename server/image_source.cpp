@@ -80,9 +80,25 @@ std::string reference_cost_refusal(const Scene& scene, double budget) {
          "or the lights, or use \"renderer\": \"gl\"";
 }
 
+std::string framebuffer_refusal(const Scene& scene, std::int64_t budget) {
+  const std::size_t bytes = render_target_bytes(scene);
+  if (bytes <= static_cast<std::size_t>(budget)) return {};
+  const auto mib = [](double value) { return std::to_string(static_cast<long long>(std::ceil(value / (1 << 20)))); };
+  return "a " + std::to_string(scene.width) + "x" + std::to_string(scene.height) + " render with samples " +
+         std::to_string(scene.samples) + " needs a " + mib(static_cast<double>(bytes)) +
+         " MiB render target (colour and depth per sample), over this server's limit of " +
+         mib(static_cast<double>(budget)) + " MiB (--max-framebuffer-bytes); reduce samples, width and height, "
+         "or use format png rather than png16 or exr";
+}
+
 SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, const Scene& scene,
                         Clock::time_point deadline) {
   SceneImage result;
+  if (std::string refusal = framebuffer_refusal(scene, service.options.max_framebuffer_bytes); !refusal.empty()) {
+    result.outcome.status = RenderOutcome::Status::too_large;
+    result.outcome.error = std::move(refusal);
+    return result;
+  }
   if (std::string refusal = reference_cost_refusal(scene, static_cast<double>(service.options.max_reference_cost));
       !refusal.empty()) {
     result.outcome.status = RenderOutcome::Status::too_costly;
@@ -155,6 +171,11 @@ ProblemDetails problem_for_outcome(const RenderOutcome& outcome, int deadline_ms
     case Status::too_costly: {
       ProblemDetails problem = make_problem(422, "reference_too_costly", "Reference render too costly", outcome.error);
       problem.errors.push_back({"/renderer", "reference_too_costly", outcome.error});
+      return problem;
+    }
+    case Status::too_large: {
+      ProblemDetails problem = make_problem(422, "framebuffer_too_large", "Render target too large", outcome.error);
+      problem.errors.push_back({"/samples", "framebuffer_too_large", outcome.error});
       return problem;
     }
     case Status::worker_crashed:

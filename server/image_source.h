@@ -58,6 +58,11 @@ class RenderFlights {
 // (--max-reference-cost). Empty when it is not a reference render or fits.
 std::string reference_cost_refusal(const Scene& scene, double budget);
 
+// Why a GL render of the scene is refused before any work: its render target
+// (render_target_bytes()) over the server's --max-framebuffer-bytes. Empty
+// when it fits.
+std::string framebuffer_refusal(const Scene& scene, std::int64_t budget);
+
 // The image of a validated scene whose canonical text and ETag are given:
 // from the cache, from a render of the same ETag already in flight, or
 // rendered by a worker (and then cached). A reference render over the cost

@@ -26,8 +26,10 @@
 namespace glint {
 
 struct RenderOutcome {
-  // too_costly: refused before any work (obtain_image(), 422); never from the pool.
-  enum class Status { ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down, too_costly };
+  // too_costly, too_large: refused before any work (obtain_image(), 422); never from the pool.
+  enum class Status {
+    ok, queue_full, deadline_exceeded, worker_crashed, render_failed, shutting_down, too_costly, too_large
+  };
   Status status = Status::ok;
   std::string error;
   double queue_ms = 0, render_ms = 0, readback_ms = 0, encode_ms = 0;

@@ -38,6 +38,12 @@ TEST(ServeOptions, MaxReferenceCostFromFlagOrEnvironment) {
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-reference-cost", "0"})));
 }
 
+TEST(ServeOptions, MaxFramebufferBytesFromFlag) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).max_framebuffer_bytes, std::int64_t{512} << 20);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--max-framebuffer-bytes", "2097152"})).max_framebuffer_bytes, 2097152);
+  EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-framebuffer-bytes", "1000"})));
+}
+
 TEST(ServeOptions, FlagsBeatEnvironmentBeatsDefaults) {
   ServeOptions options = std::get<ServeOptions>(
       parse({"--port", "9000", "--max-body=1024", "--log-format", "json"},
