@@ -13,6 +13,8 @@
 namespace glint {
 
 nlohmann::json canonical_json(const Scene& scene);
-std::string canonical_text(const Scene& scene);  // compact dump of canonical_json
+// The bytes of canonical_json(scene).dump(), written directly (no document:
+// a scene of many objects writes about 22 bytes per byte of its body).
+std::string canonical_text(const Scene& scene);
 
 }  // namespace glint

@@ -22,6 +22,7 @@ void expect_round_trip(const Scene& scene, const std::string& label) {
                           << canonical.dump();
   EXPECT_EQ(*again.scene, scene) << label;
   EXPECT_EQ(canonical_text(*again.scene), canonical_text(scene)) << label;
+  EXPECT_EQ(canonical_text(scene), canonical.dump()) << label;  // written without the document
 }
 
 TEST(Canonical, RoundTripsEveryExampleGoldenAndPreset) {

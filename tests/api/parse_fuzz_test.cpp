@@ -73,6 +73,7 @@ TEST(ParseFuzz, MutatedDocumentsGetNamedProblemsOrRoundTrip) {
       ASSERT_TRUE(again.ok()) << to_string(again.problems.front());
       EXPECT_EQ(*again.scene, *parsed.scene);
       EXPECT_EQ(canonical_text(*again.scene), canonical_text(*parsed.scene));
+      EXPECT_EQ(canonical_text(*parsed.scene), canonical_json(*parsed.scene).dump());
     } else {
       ++rejected;
     }
