@@ -1,9 +1,11 @@
 // POST /v1/compare against the real server: identical scenes, a known
-// difference (checked against the formulas and against the two images
-// fetched from /v1/render), GL phong against the reference renderer, the
-// heat map, and every refusal.
+// difference over R, G and B (checked against the formulas and against the
+// two images fetched from /v1/render), GL phong against the reference
+// renderer, the heat map, mixed formats, and every refusal, each problem
+// {pointer, code, message} as the scene validator words it.
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "http_expect.h"
@@ -75,15 +77,17 @@ TEST_F(HttpCompare, IdenticalScenesGiveZerosAndNullPsnr) {
 
 TEST_F(HttpCompare, OneLightsColourChangedGivesTheKnownDifference) {
   Json result = metrics({{"a", ambient_sphere(0.2)}, {"b", ambient_sphere(0.6)}});
-  // 0.2 and 0.6 are 51 and 153 levels: 102 in R, G and B of every covered pixel, 0 in alpha.
+  // 0.2 and 0.6 are 51 and 153 levels: 102 in R, G and B of every covered
+  // pixel. Image error is over R, G and B (alpha never counts), so the mean
+  // is 102 times the covered fraction, not 3/4 of it as over RGBA.
   EXPECT_EQ(result["maxError"], 102);
   double covered = result["fractionOver8"];
   EXPECT_GT(covered, 0.02);
   EXPECT_LT(covered, 0.95);
   EXPECT_EQ(result["fractionOver1"], covered);
   EXPECT_EQ(result["fractionOver2"], covered);
-  EXPECT_NEAR(result["meanError"].get<double>(), 102 * 0.75 * covered, 1e-6);
-  double rmse = std::sqrt(102.0 * 102.0 * 0.75 * covered);
+  EXPECT_NEAR(result["meanError"].get<double>(), 102 * covered, 1e-6);
+  double rmse = std::sqrt(102.0 * 102.0 * covered);
   EXPECT_NEAR(result["rmse"].get<double>(), rmse, 1e-6);
   EXPECT_NEAR(result["psnr"].get<double>(), 20 * std::log10(255 / rmse), 1e-6);
   const Json& worst = result["worstPixel"];
@@ -91,21 +95,23 @@ TEST_F(HttpCompare, OneLightsColourChangedGivesTheKnownDifference) {
   EXPECT_EQ(worst["a"], Json({51, 51, 51, 255}));
   EXPECT_EQ(worst["b"], Json({153, 153, 153, 255}));
 
-  // The same numbers from the two images /v1/render gives, by a plain loop.
+  // The same numbers from the two images /v1/render gives, by a plain loop
+  // over R, G and B (as the page's image-metrics.js and the sweep count).
   DecodedImage a = render(ambient_sphere(0.2)), b = render(ambient_sphere(0.6));
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
+  ASSERT_EQ(a.channels, 4);
   double sum = 0;
   int over_1 = 0;
   for (std::size_t p = 0; p < a.pixels.size(); p += 4) {
     double largest = 0;
-    for (int c = 0; c < 4; ++c) {
+    for (int c = 0; c < 3; ++c) {
       double error = std::abs(a.pixels[p + c] - b.pixels[p + c]) * 255;
       sum += error;
       largest = std::max(largest, error);
     }
     over_1 += largest > 1.001;
   }
-  EXPECT_NEAR(result["meanError"].get<double>(), sum / static_cast<double>(a.pixels.size()), 1e-4);
+  EXPECT_NEAR(result["meanError"].get<double>(), sum / (3.0 * 48 * 40), 1e-4);
   EXPECT_EQ(result["fractionOver1"], over_1 / (48.0 * 40.0));
   int x = worst["x"], y = worst["y"];
   EXPECT_NEAR(a.pixels[4 * (y * 48 + x)] * 255, 51, 1e-3);
@@ -176,6 +182,96 @@ TEST_F(HttpCompare, MalformedJsonIs400WithLineAndColumn) {
   auto client = server_->client();
   expect_problem(client.Post("/v1/compare", "{}", "text/plain"), 415, "unsupported_media_type");
   expect_problem(client.Get("/v1/compare"), 405, "method_not_allowed");
+}
+
+// The pointers of a problem document's errors, checking that each error is
+// exactly {pointer, code, message}, as a scene's are.
+std::vector<std::string> error_pointers(const Json& body) {
+  std::vector<std::string> pointers;
+  for (const Json& error : body["errors"]) {
+    EXPECT_EQ(error.size(), 3u) << error.dump();
+    for (const char* key : {"pointer", "code", "message"})
+      EXPECT_TRUE(error.contains(key) && error[key].is_string()) << error.dump();
+    pointers.push_back(error.value("pointer", ""));
+  }
+  return pointers;
+}
+
+const Json* find_error(const Json& body, const std::string& pointer) {
+  for (const Json& error : body["errors"])
+    if (error["pointer"] == pointer) return &error;
+  return nullptr;
+}
+
+TEST_F(HttpCompare, PointersAreEscapedPerRfc6901AndUnknownKeysSuggestTheField) {
+  Json body = expect_problem(compare(R"({"a": {"x/y~z": 1}, "b": "reference", "m~n/o": 1, "heatmpa": true})"),
+                             422, "invalid_scene");
+  EXPECT_EQ(error_pointers(body), (std::vector<std::string>{"/a/x~1y~0z", "/m~0n~1o", "/heatmpa"})) << body.dump();
+  for (const Json& error : body["errors"]) EXPECT_EQ(error["code"], "unknown_field");
+  const Json* typo = find_error(body, "/heatmpa");
+  ASSERT_TRUE(typo);
+  EXPECT_NE((*typo)["message"].get<std::string>().find("did you mean \"heatmap\"?"), std::string::npos)
+      << typo->dump();
+}
+
+TEST_F(HttpCompare, ProblemsUnderAAndBAreTheScenesOwn) {
+  const Json scene = Json::parse(R"({"width": 0, "lights": [{"spotCutoff": 120}], "objects": [{"shape": "blob"}],
+                                     "shinyness": 3})");
+  auto client = server_->client();
+  Json alone = expect_problem(client.Post("/v1/render", scene.dump(), "application/json"), 422, "invalid_scene");
+  Json both = expect_problem(compare(Json{{"a", scene}, {"b", scene}}.dump()), 422, "invalid_scene");
+  ASSERT_GE(alone["errors"].size(), 4u) << alone.dump();
+  Json expected = Json::array();
+  for (const char* side : {"/a", "/b"})
+    for (Json error : alone["errors"]) {
+      error["pointer"] = side + error["pointer"].get<std::string>();
+      expected.push_back(error);
+    }
+  EXPECT_EQ(both["errors"], expected);
+}
+
+TEST_F(HttpCompare, EachMissingOrWrongMemberHasItsCode) {
+  auto codes = [](const std::string& request) {
+    Json body = expect_problem(compare(request), 422, "invalid_scene");
+    std::map<std::string, std::string> by_pointer;
+    for (const Json& error : body["errors"]) by_pointer[error["pointer"]] = error["code"];
+    return by_pointer;
+  };
+  using Codes = std::map<std::string, std::string>;
+  EXPECT_EQ(codes("{}"), (Codes{{"/a", "missing_field"}, {"/b", "missing_field"}}));
+  EXPECT_EQ(codes(R"({"a": {}, "b": "gl"})"), (Codes{{"/b", "invalid_value"}}));
+  EXPECT_EQ(codes(R"({"a": 5, "b": [1]})"), (Codes{{"/a", "wrong_type"}, {"/b", "wrong_type"}}));
+  EXPECT_EQ(codes(R"({"a": {}, "b": "reference", "heatmap": 1})"), (Codes{{"/heatmap", "wrong_type"}}));
+  EXPECT_EQ(codes("[1, 2]"), (Codes{{"", "wrong_type"}}));
+}
+
+TEST_F(HttpCompare, ProblemsAreCappedAtOneHundredAndOne) {
+  Json a = Json::object(), b = Json::object();
+  for (int i = 0; i < 150; ++i) a["unknown" + std::to_string(i)] = i, b["unknown" + std::to_string(i)] = i;
+  Json body = expect_problem(compare(Json{{"a", a}, {"b", b}, {"c", 1}}.dump()), 422, "invalid_scene");
+  ASSERT_EQ(body["errors"].size(), 101u);
+  EXPECT_EQ(body["errors"][100]["code"], "too_many_problems");
+  EXPECT_EQ(body["errors"][100]["pointer"], "");
+}
+
+TEST_F(HttpCompare, LongUserInputIsEchoedBounded) {
+  const std::string long_text(20000, 'q');
+  auto res = compare(Json{{"a", ambient_sphere(0.2)}, {"b", long_text}}.dump());
+  Json body = expect_problem(res, 422, "invalid_scene");
+  ASSERT_EQ(body["errors"].size(), 1u);
+  EXPECT_EQ(body["errors"][0]["code"], "invalid_value");
+  EXPECT_LT(res->body.size(), 2000u) << "the 20,000-character value is echoed whole";
+}
+
+TEST_F(HttpCompare, FormatsMayDifferAndAreComparedAsFloats) {
+  Json exr = ambient_sphere(0.2);
+  exr["format"] = "exr";
+  // An EXR holds the unrounded 0.2: the 8-bit PNG is 51/255, 0.2 x 255 = 51 exactly.
+  Json result = metrics({{"a", ambient_sphere(0.2)}, {"b", exr}});
+  EXPECT_LE(result["maxError"].get<double>(), 0.5) << result.dump();
+  Json off = ambient_sphere(0.6);
+  off["format"] = "png16";
+  EXPECT_EQ(metrics({{"a", exr}, {"b", off}})["maxError"], 102);
 }
 
 }  // namespace
