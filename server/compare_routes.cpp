@@ -168,14 +168,11 @@ class CompareRoute {
     if (!text) return;
     RequestContext& context = current_request();
     Clock::time_point parse_start = Clock::now();
-    const Json body = Json::parse(*text, nullptr, false);  // no exceptions: discarded when malformed
-    if (body.is_discarded()) {
-      // The scene parser words malformed JSON (offset, line, column) for any text.
-      ParseResult malformed = parse_scene_text(*text);
-      if (malformed.problems.empty()) malformed.problems.push_back({"", "malformed_json", "the body is not JSON"});
-      return send_problem(res, problem_for_scene(malformed.problems));
-    }
-    CompareRequest request = validate(body, service_.limits());
+    // The scene's own text parser: linear in the body, malformed JSON worded
+    // with its line and column, duplicate keys, long keys and deep nesting refused.
+    JsonParseResult parsed = parse_json_text(*text);
+    if (!parsed.document) return send_problem(res, problem_for_scene(parsed.problems));
+    CompareRequest request = validate(*parsed.document, service_.limits());
     context.parse_ms = ms_since(parse_start);
     service_.metrics.parse.observe(context.parse_ms / 1000);
     if (!request.problems.empty()) return send_problem(res, problem_for_request(request.problems));

@@ -263,6 +263,21 @@ TEST_F(HttpCompare, LongUserInputIsEchoedBounded) {
   EXPECT_LT(res->body.size(), 2000u) << "the 20,000-character value is echoed whole";
 }
 
+TEST_F(HttpCompare, TheBodyIsReadByTheScenesTextParser) {
+  // A key given twice, and a key longer than any field: refused as in a scene,
+  // with the key cut in the answer.
+  Json body = expect_problem(compare(R"({"a": {}, "b": "reference", "heatmap": true, "heatmap": false})"), 422,
+                             "invalid_scene");
+  ASSERT_FALSE(body["errors"].empty());
+  EXPECT_EQ(body["errors"][0]["code"], "duplicate_key") << body.dump();
+  EXPECT_EQ(body["errors"][0]["pointer"], "/heatmap");
+  auto res = compare(Json{{"a", Json::object()}, {"b", "reference"}, {std::string(20000, 'k'), 1}}.dump());
+  body = expect_problem(res, 422, "invalid_scene");
+  ASSERT_FALSE(body["errors"].empty());
+  EXPECT_EQ(body["errors"][0]["code"], "key_too_long") << body.dump();
+  EXPECT_LT(res->body.size(), 4000u) << "the 20,000-byte key is echoed whole";
+}
+
 TEST_F(HttpCompare, FormatsMayDifferAndAreComparedAsFloats) {
   Json exr = ambient_sphere(0.2);
   exr["format"] = "exr";
