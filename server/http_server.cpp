@@ -378,6 +378,10 @@ void HttpServer::install_hooks() {
     res.set_header("X-Request-Id", context.id);
     res.set_header("Server-Timing", server_timing(context));
     if (!res.has_header("X-Content-Type-Options")) res.set_header("X-Content-Type-Options", "nosniff");
+    // cpp-httplib has cut the body to the one range asked for, but keeps a
+    // status the handler set: a part is 206 (a multi-range request arrives
+    // here without its Range header, whole, 200).
+    if (res.status == 200 && res.has_header("Content-Range")) res.status = 206;
     if (!service_.options.allow_origins.empty()) {
       // CORS only for the origins named; the answer varies with Origin either way.
       res.set_header("Vary", res.has_header("Vary") ? res.get_header_value("Vary") + ", Origin" : "Origin");
