@@ -48,6 +48,19 @@ include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
   add_subdirectory(tests/deploy)
+  if(GLINT_SANITIZERS)
+    # The sanitizer run's share of the renderer (setup.sh's asan stage): its
+    # edges, extremes and fuzz, two files rather than renderer_tests' two
+    # dozen (GL conformance and goldens run once, in the dev build). Not
+    # registered with CTest: renderer_tests has the same cases.
+    find_package(GTest REQUIRED)  # tests/' targets are that folder's
+    add_executable(renderer_edge_tests tests/renderer/extremes_test.cpp tests/renderer/render_fuzz_test.cpp)
+    target_link_libraries(renderer_edge_tests PRIVATE glint_renderer OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO
+                                                      GTest::gtest_main)
+    target_compile_options(renderer_edge_tests PRIVATE ${GLINT_WARNINGS})
+    target_compile_definitions(renderer_edge_tests PRIVATE
+      GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  endif()
 endif()
 
 # libFuzzer targets (GLINT_FUZZ, clang) or, in other test builds, their

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # glint's two setup commands (run as root on Debian 12):
 #   ./setup.sh serve   install what is missing, build, start the service + web page on 127.0.0.1:8080
-#   ./setup.sh test    install what is missing, build, run every test
+#   ./setup.sh test    install what is missing, build, run every test and CI stage
 # Extra arguments after `serve` go to `glint serve` (e.g. --port 9000).
+#   ./setup.sh stage NAME...   one or more of test's later stages alone:
+#                              release, asan, fuzz (fuzz needs asan's build)
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -14,7 +16,9 @@ PACKAGES=(
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev libssl-dev
 )
-TEST_PACKAGES=(curl chromium nginx python3 procps)  # procps: pgrep, for the scale-out test
+# procps: pgrep, for the scale-out test; clang and libclang-rt-14-dev: the
+# asan stage's ASan + UBSan build and its libFuzzer targets (Debian's clang 14).
+TEST_PACKAGES=(curl chromium nginx python3 procps clang libclang-rt-14-dev)
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is
 # installed (a newer Node with its own npm conflicts with Debian's npm).
 command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)
@@ -31,9 +35,92 @@ install_packages() {
   fi
 }
 
+# The dev preset (CMakePresets.json): RelWithDebInfo in build/, warnings are
+# errors. A packager's build is the release preset, where they are not.
 build() {
-  cmake -S . -B build -DCMAKE_BUILD_TYPE=RelWithDebInfo >/dev/null
-  cmake --build build -j"$(nproc)"
+  cmake --preset dev >/dev/null
+  cmake --build --preset dev -j"$(nproc)"
+}
+
+# CI's stages after the dev build's tests. Each has a budget (seconds on 2
+# free cores) that it prints beside its time, and a hard cap of twice that,
+# so that CI stays under 30 minutes in all.
+run_stage() {
+  local name=$1 budget=$2 start=$SECONDS rc=0
+  echo "== stage $name (budget ${budget} s)"
+  timeout --kill-after=10 $((budget * 2)) "$0" _stage "$name" || rc=$?
+  local took=$((SECONDS - start)) note=""
+  ((took <= budget)) || note=" OVER BUDGET"
+  ((rc != 124)) || note+=" (killed at the cap, $((budget * 2)) s)"
+  echo "== stage $name: $([[ $rc == 0 ]] && echo passed || echo "FAILED ($rc)") in ${took} s (budget ${budget} s)$note"
+  return "$rc"
+}
+
+# Release (-O3, -Werror off, as packagers build): glint only, then every
+# preset rendered by it must be byte for byte the dev build's image.
+stage_release() {
+  cmake --preset release >/dev/null
+  cmake --build --preset release -j"$(nproc)"
+  [[ -x build/server/glint ]] || { echo "release: needs the dev build's build/server/glint to compare with"; return 1; }
+  local dir name failed=0
+  dir=$(mktemp -d /tmp/glint-release.XXXXXX)
+  for name in sphere teddy-bear light-types; do
+    build-rel/server/glint render --preset "$name" -o "$dir/$name-release.png" &&
+      build/server/glint render --preset "$name" -o "$dir/$name-dev.png" &&
+      cmp -s "$dir/$name-release.png" "$dir/$name-dev.png" &&
+      [[ $(head -c 8 "$dir/$name-release.png" | od -An -tx1 | tr -d ' \n') == 89504e470d0a1a0a ]] ||
+      { echo "release: preset $name: not the dev build's PNG"; failed=1; }
+  done
+  rm -rf "$dir"
+  ((failed == 0)) && echo "release: 3 presets rendered, byte for byte the dev build's"
+}
+
+# ASan + UBSan (clang, the asan preset) on a bounded share: every parser and
+# validator test (api_tests), the server's (server_tests, real glint serve
+# processes, ASan-built too) and the renderer's edges (renderer_edge_tests:
+# the extremes and the render fuzz test); the rest of the renderer is GL
+# conformance and goldens, run once in the dev build. The same build holds
+# the libFuzzer targets, whose committed corpus is replayed here too.
+ASAN_ENV=(
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
+  LSAN_OPTIONS=suppressions=$PWD/cmake/lsan.supp:print_suppressions=0
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+)
+stage_asan() {
+  cmake --preset asan >/dev/null
+  cmake --build build-asan -j"$(nproc)" --target glint api_tests server_tests renderer_edge_tests fuzz_scene fuzz_http
+  # one process per executable (not ctest's one per case): server_tests'
+  # fixtures start each glint serve once per suite
+  local rc=0 pid
+  env "${ASAN_ENV[@]}" build-asan/tests/server_tests --gtest_brief=1 >build-asan/server_tests.log 2>&1 &
+  pid=$!
+  env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
+  env "${ASAN_ENV[@]}" build-asan/renderer_edge_tests --gtest_brief=1 || rc=1
+  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
+  wait "$pid" || { rc=1; cat build-asan/server_tests.log; }
+  tail -3 build-asan/server_tests.log
+  return "$rc"
+}
+
+# Each libFuzzer target for a bounded time from the committed corpus (new
+# inputs go to build-asan/fuzz/corpus-*, findings to build-asan/fuzz/findings).
+stage_fuzz() {
+  local target pids=() rc=0
+  mkdir -p build-asan/fuzz/findings
+  for target in scene http; do
+    mkdir -p "build-asan/fuzz/corpus-$target"
+    env "${ASAN_ENV[@]}" "build-asan/fuzz/fuzz_$target" -max_total_time="${GLINT_FUZZ_SECONDS:-60}" \
+      -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 -dict="fuzz/$target.dict" \
+      -artifact_prefix="build-asan/fuzz/findings/$target-" \
+      "build-asan/fuzz/corpus-$target" "fuzz/corpus/$target" >"build-asan/fuzz/fuzz_$target.log" 2>&1 &
+    pids+=($!)
+  done
+  for target in 0 1; do wait "${pids[$target]}" || rc=1; done
+  for target in scene http; do
+    grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb)|^==[0-9]+==ERROR|^SUMMARY|^Done' "build-asan/fuzz/fuzz_$target.log" |
+      sed "s/^/fuzz_$target: /"
+  done
+  ((rc == 0)) || { echo "fuzz: a finding; see build-asan/fuzz/fuzz_*.log and build-asan/fuzz/findings/"; return 1; }
 }
 
 case "${1:-}" in
@@ -50,10 +137,31 @@ case "${1:-}" in
     ctest --test-dir build --output-on-failure --timeout 900 -j2 || status=1
     GLINT_BIN="$PWD/build/server/glint" tests/web/run.sh || status=1
     GLINT_BIN="$PWD/build/server/glint" tests/deploy/scale_out_test.sh || status=1
+    run_stage release 240 || status=1
+    run_stage asan 600 || status=1
+    run_stage fuzz 150 || status=1
+    exit $status
+    ;;
+  _stage)  # run_stage's child, under its timeout
+    "stage_$2"
+    ;;
+  stage)
+    shift
+    (($#)) || { echo "usage: $0 stage release|asan|fuzz..." >&2; exit 2; }
+    install_packages "${PACKAGES[@]}" "${TEST_PACKAGES[@]}"
+    status=0
+    for name in "$@"; do
+      case $name in
+        release) run_stage release 240 || status=1 ;;
+        asan) run_stage asan 600 || status=1 ;;
+        fuzz) run_stage fuzz 150 || status=1 ;;
+        *) echo "unknown stage $name (release, asan, fuzz)" >&2; exit 2 ;;
+      esac
+    done
     exit $status
     ;;
   *)
-    echo "usage: $0 serve [glint serve flags] | test" >&2
+    echo "usage: $0 serve [glint serve flags] | test | stage release|asan|fuzz..." >&2
     exit 2
     ;;
 esac

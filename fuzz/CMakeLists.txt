@@ -39,3 +39,6 @@ if(BUILD_TESTING)
            COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:fuzz_make_dict>
                    -DEXPECTED=${CMAKE_CURRENT_SOURCE_DIR}/scene.dict -P ${CMAKE_CURRENT_SOURCE_DIR}/check_dict.cmake)
 endif()
+
+glint_fuzz(fuzz_http http_fuzz.cpp http glint_server)
+target_compile_definitions(fuzz_http PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
