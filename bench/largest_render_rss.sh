@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # Peak RSS of `glint serve` and its workers for the largest render the
-# defaults allow (4096x4096, the most samples the GL reports up to 8, phong),
+# defaults allow (4096x4096 phong, samples 1 PNG: --max-framebuffer-bytes'
+# 192 MiB refuses more; SAMPLES=2 EXTRA="--max-framebuffer-bytes 4294967296"
+# shows what the limit prevents),
 # one at a time and two at once (distinct scenes, so no single-flight and no
 # cache hit), as issue 11 item 3 asks: does it fit a replica's 2 GiB
 # (docker/k8s/base/deployment.yaml)? Peak per process is /proc/PID/status
@@ -10,11 +12,11 @@ set -euo pipefail
 build=${1:-build}
 glint="$build/server/glint"
 port=$((20000 + RANDOM % 20000))
-"$glint" serve --port "$port" --workers 2 --cache-bytes 0 2>/tmp/glint-rss.log &
+"$glint" serve --port "$port" --workers 2 --cache-bytes 0 ${EXTRA:-} 2>/tmp/glint-rss.log &
 server=$!
 trap 'kill $server 2>/dev/null; wait $server 2>/dev/null || true' EXIT
 for _ in $(seq 1 120); do curl -sf "http://127.0.0.1:$port/readyz" >/dev/null && break; sleep 0.5; done
-samples=$(curl -s "http://127.0.0.1:$port/v1/info" | python3 -c 'import json,sys; print(json.load(sys.stdin)["limits"]["maxSamples"])')
+samples=${SAMPLES:-1}
 scene() {
   echo "{\"width\": 4096, \"height\": 4096, \"samples\": $samples, \"shadeModel\": \"phong\", \"format\": \"${2:-png}\",
     \"background\": $1, \"objects\": [{\"shape\": \"sphere\", \"slices\": 512, \"stacks\": 512,
@@ -34,7 +36,7 @@ render() {
     -H 'Content-Type: application/json' -d "$(scene "$1" "$2")" "http://127.0.0.1:$port/v1/render"
 }
 echo "samples $samples; after start-up:"; tree_hwm
-for format in ${FORMATS:-png exr}; do
+for format in ${FORMATS:-png png16}; do
   echo "one $format render:"; render 0.1 "$format"; tree_hwm
   echo "two $format renders at once:"
   render 0.2 "$format" & first=$!

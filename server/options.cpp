@@ -84,7 +84,7 @@ const std::vector<Flag>& flags() {
        integer(&ServeOptions::deadline_ms, 1, 3'600'000)},
       {"max-reference-cost", "most work units (~100 ns of one core) a reference render may be estimated at (default 500000000)",
        integer(&ServeOptions::max_reference_cost, 1, std::int64_t{1} << 50)},
-      {"max-framebuffer-bytes", "largest GL render target in bytes, colour and depth per sample (default 536870912)",
+      {"max-framebuffer-bytes", "largest GL render target in bytes, colour and depth per sample (default 201326592)",
        integer(&ServeOptions::max_framebuffer_bytes, 1 << 20, std::int64_t{1} << 40)},
       {"http-threads", "requests handled at once; slow clients hold none (default 128)",
        integer(&ServeOptions::http_threads, 4, 10000)},

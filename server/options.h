@@ -32,9 +32,10 @@ struct ServeOptions {
   // render may be estimated at; over it: 422 reference_too_costly.
   std::int64_t max_reference_cost = 500'000'000;
   // Bytes of a GL render's target (colour and depth per sample, resolve);
-  // over it: 422 framebuffer_too_large. 512 MiB: two at once fit a 2 GiB
-  // replica with its server (docs/RELIABILITY.md).
-  std::int64_t max_framebuffer_bytes = std::int64_t{512} << 20;
+  // over it: 422 framebuffer_too_large. A llvmpipe worker peaks at ~250 MiB
+  // + 3.6x its target (bench/largest_render_rss.sh), so 192 MiB lets two of
+  // the largest at once fit a 2 GiB replica with its server.
+  std::int64_t max_framebuffer_bytes = std::int64_t{192} << 20;
   int http_threads = 128;  // complete requests handled at once (slow clients hold none)
   // The connection guard (server/connection_guard.h): what one connection may cost.
   int max_connections = 1024;  // open at once; past it: 503 too_many_connections (clamped below the fd limit)

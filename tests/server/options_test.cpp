@@ -39,7 +39,7 @@ TEST(ServeOptions, MaxReferenceCostFromFlagOrEnvironment) {
 }
 
 TEST(ServeOptions, MaxFramebufferBytesFromFlag) {
-  EXPECT_EQ(std::get<ServeOptions>(parse({})).max_framebuffer_bytes, std::int64_t{512} << 20);
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).max_framebuffer_bytes, std::int64_t{192} << 20);
   EXPECT_EQ(std::get<ServeOptions>(parse({"--max-framebuffer-bytes", "2097152"})).max_framebuffer_bytes, 2097152);
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-framebuffer-bytes", "1000"})));
 }

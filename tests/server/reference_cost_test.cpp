@@ -58,7 +58,7 @@ TEST(FramebufferRefusal, TheLargestMultisampledTargetIsRefusedSayingItsSize) {
   const std::string refusal = framebuffer_refusal(
       scene(R"({"width": 4096, "height": 4096, "samples": 8, "objects": [{"shape": "sphere"}]})"), kFramebufferBudget);
   EXPECT_NE(refusal.find("1088 MiB render target"), std::string::npos) << refusal;  // 4096^2 x (8 x 8 + 4)
-  EXPECT_NE(refusal.find("limit of 512 MiB"), std::string::npos) << refusal;
+  EXPECT_NE(refusal.find("limit of 192 MiB"), std::string::npos) << refusal;
   EXPECT_NE(refusal.find("reduce samples"), std::string::npos) << refusal;
   RenderOutcome outcome;
   outcome.status = RenderOutcome::Status::too_large;
@@ -69,9 +69,12 @@ TEST(FramebufferRefusal, TheLargestMultisampledTargetIsRefusedSayingItsSize) {
 }
 
 TEST(FramebufferRefusal, TheTestsHeavyScenesAndTheLargestSingleSampledImagesFit) {
+  EXPECT_NE(framebuffer_refusal(scene(R"({"width": 4096, "height": 4096, "samples": 2, "objects": [{"shape": "sphere"}]})"),
+                                kFramebufferBudget),
+            "") << "4096x4096 with 2 samples: two at once peaked at 2818 MiB";
   for (const char* text : {R"({"width": 2048, "height": 2048, "samples": 4, "objects": [{"shape": "sphere"}]})",
-                           R"({"width": 4096, "height": 4096, "samples": 2, "objects": [{"shape": "sphere"}]})",
-                           R"({"width": 4096, "height": 4096, "format": "exr", "objects": [{"shape": "sphere"}]})",
+                           R"({"width": 4096, "height": 4096, "objects": [{"shape": "sphere"}]})",
+                           R"({"width": 4096, "height": 4096, "format": "png16", "objects": [{"shape": "sphere"}]})",
                            R"({"width": 4096, "height": 4096, "samples": 8, "renderer": "reference",
                                "objects": [{"shape": "sphere"}]})"})
     EXPECT_EQ(framebuffer_refusal(scene(text), kFramebufferBudget), "") << text;
