@@ -23,9 +23,14 @@ std::optional<std::string> read_json_body(const httplib::Request& req, httplib::
                                           const httplib::ContentReader& reader, std::size_t limit) {
   std::string type = req.get_header_value("Content-Type");
   if (!is_json_media_type(type)) {
-    send_problem(res, make_problem(415, "unsupported_media_type", "Unsupported Media Type",
-                                   "the body is application/json; got " +
-                                       (type.empty() ? std::string("no Content-Type") : "\"" + type + "\"")));
+    // curl -d sends application/x-www-form-urlencoded unless told otherwise.
+    const std::string found = type.empty() ? std::string("no Content-Type header")
+                                           : "Content-Type \"" + type.substr(0, 100) + (type.size() > 100 ? "…" : "") + "\"";
+    std::string message = "expected the header Content-Type: application/json, got " + found;
+    if (type.rfind("application/x-www-form-urlencoded", 0) == 0 || type.empty())
+      message += " (curl -d sends application/x-www-form-urlencoded: add -H 'Content-Type: application/json', "
+                 "or use curl --json)";
+    send_problem(res, make_problem(415, "unsupported_media_type", "Unsupported Media Type", message));
     res.set_header("Accept-Post", "application/json");
     close_after(res);  // the body is left unread
     return std::nullopt;

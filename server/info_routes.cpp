@@ -6,6 +6,7 @@
 #include "server/openapi.h"
 #include "server/request_context.h"
 #include "server/routes.h"
+#include "server/text.h"
 #include "server/version.h"
 
 namespace glint {
@@ -56,10 +57,7 @@ void install_info_routes(httplib::Server& server, Service& service) {
       res.set_content(scene->dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n", "application/json");
       return;
     }
-    std::string names;
-    for (const PresetInfo& preset : list_presets()) names += (names.empty() ? "" : ", ") + preset.name;
-    send_problem(res, make_problem(404, "unknown_preset", "Unknown preset",
-                                   "no preset named \"" + name + "\"; there are: " + names));
+    send_problem(res, unknown_preset_problem(name));
   });
 
   server.Get("/v1/info", [&service](const httplib::Request&, httplib::Response& res) {
@@ -77,8 +75,8 @@ void install_info_routes(httplib::Server& server, Service& service) {
       return;
     }
     send_problem(res, make_problem(503, "not_ready", "Not ready",
-                                   std::to_string(gauges.workers_ready) + " of " + std::to_string(gauges.workers) +
-                                       " render workers are ready",
+                                   std::to_string(gauges.workers_ready) + " of " +
+                                       counted(gauges.workers, "render worker") + " ready",
                                    1));
   });
 

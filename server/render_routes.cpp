@@ -4,6 +4,7 @@
 
 #include "api/canonical.h"
 #include "api/parse.h"
+#include "api/presets.h"
 #include "renderer/clock.h"
 #include "server/etag.h"
 #include "server/image_source.h"
@@ -40,13 +41,38 @@ class RenderRoute {
       respond(req, res, *body);
   }
 
+  // ?scene=<JSON>, or ?preset=NAME (for <img src>), each with optional
+  // &width= and &height= overriding the scene's.
   void get(const httplib::Request& req, httplib::Response& res) {
-    if (!req.has_param("scene")) {
-      send_problem(res, make_problem(400, "missing_scene", "Bad Request",
-                         "GET /v1/render needs ?scene=<URL-encoded scene JSON>; or POST the scene as application/json"));
+    const bool scene = req.has_param("scene"), preset = req.has_param("preset");
+    if (scene == preset) {
+      send_problem(res, make_problem(400, scene ? "conflicting_parameters" : "missing_scene", "Bad Request",
+                         "GET /v1/render needs one of ?scene=<URL-encoded scene JSON> or ?preset=NAME (with "
+                         "optional &width=&height=); or POST the scene as application/json"));
       return;
     }
-    respond(req, res, req.get_param_value("scene"));
+    if (!req.has_param("width") && !req.has_param("height") && scene) return respond(req, res, req.get_param_value("scene"));
+    nlohmann::ordered_json document;
+    if (preset) {
+      const std::string name = req.get_param_value("preset");
+      std::optional<nlohmann::json> scene_of_preset = preset_scene(name);
+      if (!scene_of_preset) return send_problem(res, unknown_preset_problem(name));
+      document = *scene_of_preset;
+    } else {
+      JsonParseResult parsed = parse_json_text(req.get_param_value("scene"));
+      if (!parsed.document) return send_problem(res, problem_for_scene(parsed.problems));
+      // Not an object: the validator reports it, with the overrides left out.
+      if (!parsed.document->is_object()) return respond(req, res, req.get_param_value("scene"));
+      document = std::move(*parsed.document);
+    }
+    for (const char* size : {"width", "height"}) {
+      if (!req.has_param(size)) continue;
+      const std::string text = req.get_param_value(size);
+      nlohmann::json value = nlohmann::json::parse(text, nullptr, false);
+      // Anything but a number goes to the validator as a string, which names the field.
+      document[size] = value.is_number() ? nlohmann::ordered_json(value) : nlohmann::ordered_json(text.substr(0, 64));
+    }
+    respond(req, res, document.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace));
   }
 
  private:

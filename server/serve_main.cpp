@@ -11,6 +11,7 @@
 #include "renderer/allocator.h"
 #include "server/http_server.h"
 #include "server/service.h"
+#include "server/text.h"
 
 namespace glint {
 namespace {
@@ -67,7 +68,7 @@ int run_serve_command(int argc, char** argv) {
   service.pool = std::make_unique<WorkerPool>(WorkerPoolOptions{
       .workers = service.options.workers, .queue_capacity = static_cast<std::size_t>(service.options.queue)});
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "
-            << service.options.workers << " render workers" << std::endl;
+            << counted(service.options.workers, "render worker") << std::endl;
 
   // Run until SIGINT/SIGTERM: then stop accepting, answer what the kernel
   // had queued and every partial request 503 shutting_down, let requests
