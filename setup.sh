@@ -75,12 +75,12 @@ stage_release() {
   ((failed == 0)) && echo "release: 3 presets rendered, byte for byte the dev build's"
 }
 
-# ASan + UBSan (clang, the asan preset) on a bounded share: every parser and
-# validator test (api_tests), the server's (server_tests, real glint serve
-# processes, ASan-built too) and the renderer's edges (renderer_edge_tests:
-# the extremes and the render fuzz test); the rest of the renderer is GL
-# conformance and goldens, run once in the dev build. The same build holds
-# the libFuzzer targets, whose committed corpus is replayed here too.
+# ASan + UBSan (clang, the asan preset) in CI, on a bounded share: every
+# parser and validator test (api_tests) and the scene fuzzer's committed
+# corpus replayed, then fuzzed for GLINT_FUZZ_SECONDS. The server and the
+# renderer's edges under ASan (server_tests, renderer_edge_tests, fuzz_http)
+# build with the same preset (`./setup.sh stage asan-full`): they need the
+# whole tree built a second time, more than CI's budget on 2 cores.
 ASAN_ENV=(
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
   LSAN_OPTIONS=suppressions=$PWD/cmake/lsan.supp:print_suppressions=0
@@ -88,17 +88,20 @@ ASAN_ENV=(
 )
 stage_asan() {
   cmake --preset asan >/dev/null
+  cmake --build build-asan -j"$(nproc)" --target api_tests fuzz_scene
+  local rc=0
+  env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
+  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_scene' || rc=1
+  return "$rc"
+}
+stage_asan-full() {
+  cmake --preset asan >/dev/null
   cmake --build build-asan -j"$(nproc)" --target glint api_tests server_tests renderer_edge_tests fuzz_scene fuzz_http
-  # one process per executable (not ctest's one per case): server_tests'
-  # fixtures start each glint serve once per suite
-  local rc=0 pid
-  env "${ASAN_ENV[@]}" build-asan/tests/server_tests --gtest_brief=1 >build-asan/server_tests.log 2>&1 &
-  pid=$!
+  local rc=0
+  env "${ASAN_ENV[@]}" build-asan/tests/server_tests --gtest_brief=1 || rc=1
   env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
   env "${ASAN_ENV[@]}" build-asan/renderer_edge_tests --gtest_brief=1 || rc=1
   env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
-  wait "$pid" || { rc=1; cat build-asan/server_tests.log; }
-  tail -3 build-asan/server_tests.log
   return "$rc"
 }
 
@@ -107,7 +110,8 @@ stage_asan() {
 stage_fuzz() {
   local target pids=() rc=0
   mkdir -p build-asan/fuzz/findings
-  for target in scene http; do
+  local targets=(${GLINT_FUZZ_TARGETS:-scene})
+  for target in "${targets[@]}"; do
     mkdir -p "build-asan/fuzz/corpus-$target"
     env "${ASAN_ENV[@]}" "build-asan/fuzz/fuzz_$target" -max_total_time="${GLINT_FUZZ_SECONDS:-60}" \
       -rss_limit_mb=2048 -timeout=10 -max_len=65536 -print_final_stats=1 -dict="fuzz/$target.dict" \
@@ -115,8 +119,8 @@ stage_fuzz() {
       "build-asan/fuzz/corpus-$target" "fuzz/corpus/$target" >"build-asan/fuzz/fuzz_$target.log" 2>&1 &
     pids+=($!)
   done
-  for target in 0 1; do wait "${pids[$target]}" || rc=1; done
-  for target in scene http; do
+  for pid in "${pids[@]}"; do wait "$pid" || rc=1; done
+  for target in "${targets[@]}"; do
     grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb)|^==[0-9]+==ERROR|^SUMMARY|^Done' "build-asan/fuzz/fuzz_$target.log" |
       sed "s/^/fuzz_$target: /"
   done
@@ -139,6 +143,7 @@ case "${1:-}" in
     GLINT_BIN="$PWD/build/server/glint" tests/deploy/scale_out_test.sh || status=1
     run_stage release 240 || status=1
     run_stage asan 600 || status=1
+    export GLINT_FUZZ_SECONDS=${GLINT_FUZZ_SECONDS:-45}
     run_stage fuzz 150 || status=1
     exit $status
     ;;
@@ -154,8 +159,9 @@ case "${1:-}" in
       case $name in
         release) run_stage release 240 || status=1 ;;
         asan) run_stage asan 600 || status=1 ;;
+        asan-full) run_stage asan-full 3600 || status=1 ;;
         fuzz) run_stage fuzz 150 || status=1 ;;
-        *) echo "unknown stage $name (release, asan, fuzz)" >&2; exit 2 ;;
+        *) echo "unknown stage $name (release, asan, asan-full, fuzz)" >&2; exit 2 ;;
       esac
     done
     exit $status

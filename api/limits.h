@@ -38,6 +38,9 @@ struct Limits {
   std::int64_t max_pixels = 4096LL * 4096LL;
   int max_samples = 8;
   std::int64_t max_triangles = 4'000'000;  // kNoTriangleLimit: not counted at all
+  // Each object is a draw with its own state and its own pass through the
+  // validator, canonical form and mesh cache, whatever its triangle count.
+  std::int64_t max_objects = 10'000;
   int default_png_compression = 1;  // what an absent pngCompression means on this server
 };
 

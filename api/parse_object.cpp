@@ -1,5 +1,6 @@
 // The validator for what is drawn: objects, shapes (with the parameters of
 // their kind only), transform steps and materials (inline or by name).
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -319,7 +320,13 @@ std::vector<Object> read_objects(Context& ctx, const std::string& pointer, const
                                  const ObjectDefaults& defaults) {
   std::vector<Object> objects;
   if (!expect_array(ctx, pointer, value)) return objects;
-  for (std::size_t i = 0; i < value.size(); ++i)
+  // Past the limit the rest is not read at all: its cost stays bounded.
+  const std::size_t limit = static_cast<std::size_t>(std::max<std::int64_t>(0, ctx.limits().max_objects));
+  if (value.size() > limit)
+    ctx.report(pointer, "too_many_objects",
+               "expected at most " + std::to_string(limit) + " objects (this server's limit), got " +
+                   std::to_string(value.size()));
+  for (std::size_t i = 0; i < value.size() && i < limit; ++i)
     objects.push_back(read_object(ctx, child(pointer, i), value[i], defaults));
   return objects;
 }

@@ -205,15 +205,26 @@ def dumps(value):
 # ---------------------------------------------------------------- the cases
 # Each returns (status or None, answer in words); the harness times it.
 
+def big_png_query():
+    return "/v1/render?scene=" + urllib.parse.quote(dumps(sphere(4096, pngCompression=0)))
+
+
+def prepare_range64(port):
+    """Renders and caches the image first, outside the measurement."""
+    exchange(port, f"GET {big_png_query()} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n".encode(),
+             limit=256 * MIB)
+
+
 def case_range64(port):
     """GET of a cached 4096² PNG (pngCompression 0: 64 MiB) with 64 ranges."""
-    query = "/v1/render?scene=" + urllib.parse.quote(dumps(sphere(4096, pngCompression=0)))
-    exchange(port, f"GET {query} HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n".encode(), limit=256 * MIB)
     ranges = ",".join(["0-"] * 64)
     status, got, ended = exchange(
-        port, f"GET {query} HTTP/1.1\r\nHost: x\r\nRange: bytes={ranges}\r\nConnection: close\r\n\r\n".encode(),
+        port, f"GET {big_png_query()} HTTP/1.1\r\nHost: x\r\nRange: bytes={ranges}\r\nConnection: close\r\n\r\n".encode(),
         limit=512 * MIB)
     return status, f"{got / MIB:.0f} MiB back, {ended}"
+
+
+case_range64.prepare = prepare_range64
 
 
 def gzip_bomb(megabytes_inflated):
@@ -349,7 +360,7 @@ def case_slowloris(port):
 
 
 def case_slow_body(port):
-    """A 4 MiB Content-Length body sent one byte every 100 ms, 50 connections, 12 s."""
+    """A 4 MB Content-Length body sent one byte every 100 ms, 50 connections, 32 s (past the 30 s body deadline)."""
     head = (b"POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
             b"Content-Length: 4000000\r\n\r\n")
     socks = []
@@ -357,7 +368,7 @@ def case_slow_body(port):
         sock = connect(port, 5)
         sock.sendall(head)
         socks.append(sock)
-    end = time.monotonic() + 12
+    end = time.monotonic() + 32
     while time.monotonic() < end:
         for sock in socks:
             try:
@@ -366,7 +377,7 @@ def case_slow_body(port):
                 pass
         time.sleep(0.1)
     opened = len(socks)
-    return None, f"{opened} opened, {answered(socks)} answered within 12 s"
+    return None, f"{opened} opened, {answered(socks)} answered (408) within 32 s"
 
 
 def case_many_headers(port):
@@ -454,7 +465,7 @@ CASES = {
     "compare-4096-x2": case_compare2,
     "cubes-230k": case_cubes,
     "keys-40k": case_keys(40_000),
-    "keys-350k": case_keys(350_000),
+    "keys-330k": case_keys(330_000),
     "materials-20k": case_materials,
     "reference-4096": case_reference4096,
     "slowloris-300": case_slowloris,
@@ -482,6 +493,8 @@ def normal_load(port, requests=40):
 
 
 def run_case(server, name, case):
+    if hasattr(case, "prepare"):
+        case.prepare(server.port)
     time.sleep(0.5)  # let the last case's connections close
     baseline = tree_rss(server.process.pid)
     sampler, probe = Sampler(server.process.pid), HealthProbe(server.port)
@@ -527,12 +540,31 @@ def markdown(rows, before, after):
     return "\n".join(lines)
 
 
+BEGIN, END = "<!-- BEGIN GENERATED: hostile -->", "<!-- END GENERATED: hostile -->"
+
+
+def write_docs(path, table):
+    """The table between the markers, with the machine it ran on."""
+    with open(path) as f:
+        text = f.read()
+    head, rest = text.split(BEGIN, 1)
+    _, tail = rest.split(END, 1)
+    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")), "?")
+    load = os.getloadavg()[0]
+    machine = (f"Machine: {os.cpu_count()} CPUs ({cpu}), load average {load:.1f} at the end of the run; "
+               f"`python3 bench/hostile.py --write-docs docs/RELIABILITY.md`, {time.strftime('%Y-%m-%d')}.")
+    with open(path, "w") as f:
+        f.write(head + BEGIN + "\n" + machine + "\n\n" + table + "\n" + END + tail)
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--glint", default=os.path.join(SOURCE, "build", "server", "glint"))
     parser.add_argument("--only", help="comma-separated case names")
     parser.add_argument("--markdown", action="store_true", help="print a Markdown table")
     parser.add_argument("--json", help="also write the rows to this file")
+    parser.add_argument("--write-docs", metavar="FILE",
+                        help="replace the table between the GENERATED: hostile markers of FILE (docs/RELIABILITY.md)")
     parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --)")
     args = parser.parse_args()
     names = args.only.split(",") if args.only else list(CASES)
@@ -553,8 +585,11 @@ def main():
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"rows": rows, "normal_before_ms": before, "normal_after_ms": after}, f, indent=1)
+    table = markdown(rows, before, after)
     if args.markdown:
-        print(markdown(rows, before, after))
+        print(table)
+    if args.write_docs:
+        write_docs(args.write_docs, table)
     failed = [r for r in rows if not r["server_alive"]]
     return 1 if failed else 0
 

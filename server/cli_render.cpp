@@ -236,6 +236,7 @@ nlohmann::json info_json(const GlInfo& gl, const Limits& limits) {
             {"maxPixels", limits.max_pixels},
             {"maxSamples", limits.max_samples},
             {"maxTriangles", limits.max_triangles},
+            {"maxObjects", limits.max_objects},
             {"maxTessellation", kMaxTessellation}}}};
 }
 

@@ -66,6 +66,8 @@ const std::vector<Flag>& flags() {
        integer(&ServeOptions::max_pixels, 1, std::int64_t{1} << 40)},
       {"max-triangles", "most triangles in one scene (default 4000000)",
        integer(&ServeOptions::max_triangles, 1, std::int64_t{1} << 40)},
+      {"max-objects", "most objects in one scene (default 10000)",
+       integer(&ServeOptions::max_objects, 1, std::int64_t{1} << 40)},
       {"cache-bytes", "bytes of encoded images kept for repeats (default 268435456; 0: off)",
        integer(&ServeOptions::cache_bytes, 0, std::int64_t{1} << 40)},
       {"web-root", "folder served at / (default: the source tree's web/, else ./web)",

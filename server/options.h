@@ -24,6 +24,7 @@ struct ServeOptions {
   std::int64_t max_body = 4 << 20;
   std::int64_t max_pixels = 4096LL * 4096LL;
   std::int64_t max_triangles = 4'000'000;
+  std::int64_t max_objects = 10'000;
   std::int64_t cache_bytes = 256LL << 20;
   std::string web_root;  // empty: <source>/web if it exists, else ./web
   LogFormat log_format = LogFormat::text;

@@ -10,6 +10,7 @@ Limits Service::limits() const {
   Limits limits;
   limits.max_pixels = options.max_pixels;
   limits.max_triangles = options.max_triangles;
+  limits.max_objects = options.max_objects;
   limits.default_png_compression = options.png_compression;
   if (const std::optional<Limits> gl_limits = pool ? pool->gl_limits() : std::nullopt) {
     const Limits& gl = *gl_limits;

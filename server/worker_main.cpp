@@ -36,6 +36,7 @@ Limits trusted_limits(const Renderer& renderer) {
   Limits limits = renderer.gl_limits();
   limits.max_pixels = std::int64_t{limits.max_width} * limits.max_height;
   limits.max_triangles = kNoTriangleLimit;
+  limits.max_objects = std::numeric_limits<std::int64_t>::max();
   return limits;
 }
 
