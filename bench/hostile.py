@@ -22,7 +22,9 @@ Python 3 standard library only; 127.0.0.1 only; every wait bounded.
   python3 bench/hostile.py --glint build/server/glint [--only NAME,...] [--markdown]
 """
 import argparse
+import functools
 import json
+import multiprocessing
 import os
 import re
 import socket
@@ -112,26 +114,43 @@ class Sampler(threading.Thread):
             time.sleep(0.01)
 
 
-class HealthProbe(threading.Thread):
-    """GET /healthz on a new connection every 50 ms."""
+def probe_health(port, done, results):
+    """GET /healthz on a new connection every 50 ms until `done` is set;
+    sends [latencies ms], failures through `results`."""
+    latencies, failures = [], 0
+    while not done.is_set():
+        start = time.monotonic()
+        try:
+            status, _, _ = exchange(port, b"GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
+                                    timeout=6)
+            if status == 200:
+                latencies.append((time.monotonic() - start) * 1000)
+            else:
+                failures += 1
+        except OSError:
+            failures += 1
+        time.sleep(0.05)
+    results.send((latencies, failures))
+
+
+class HealthProbe:
+    """probe_health in a process of its own, so that the hostile client's
+    own work (reading a 64 MiB answer) cannot delay it behind Python's GIL."""
 
     def __init__(self, port):
-        super().__init__(daemon=True)
-        self.port, self.latencies, self.failures, self.done = port, [], 0, threading.Event()
+        self.done = multiprocessing.Event()
+        self.receiver, sender = multiprocessing.Pipe(duplex=False)
+        self.process = multiprocessing.Process(target=probe_health, args=(port, self.done, sender), daemon=True)
+        self.latencies, self.failures = [], 0
 
-    def run(self):
-        while not self.done.is_set():
-            start = time.monotonic()
-            try:
-                status, _, _ = exchange(self.port, b"GET /healthz HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n",
-                                        timeout=6)
-                if status != 200:
-                    self.failures += 1
-                else:
-                    self.latencies.append((time.monotonic() - start) * 1000)
-            except OSError:
-                self.failures += 1
-            time.sleep(0.05)
+    def start(self):
+        self.process.start()
+
+    def stop(self):
+        self.done.set()
+        if self.receiver.poll(15):
+            self.latencies, self.failures = self.receiver.recv()
+        self.process.join(5)
 
 
 # ---------------------------------------------------------------- raw HTTP
@@ -142,27 +161,36 @@ def connect(port, timeout):
     return sock
 
 
+ANSWERS = []  # when each response's status line arrived (time.monotonic()), for the case's time to answer
+_unique = iter(range(1, 1 << 62))
+
+
 def read_response(sock, limit):
-    """(status or None, body bytes read, how it ended): reads until the
-    server closes, the declared length is read, or `limit` bytes."""
-    data = b""
-    status, length, ended = None, None, "closed"
+    """(status or None, bytes read, how it ended): reads until the server
+    closes, the declared length is read, or `limit` bytes; keeps only the
+    head (a 64 MiB body is counted, not held)."""
+    head = bytearray()
+    total, status, length, ended = 0, None, None, "closed"
     try:
-        while len(data) < limit:
+        while total < limit:
             chunk = sock.recv(1 << 20)
             if not chunk:
                 break
-            data += chunk
-            if status is None and b"\r\n\r\n" in data:
-                head = data.split(b"\r\n\r\n", 1)[0].decode("latin-1")
-                match = re.match(r"HTTP/1\.[01] (\d{3})", head)
-                status = int(match.group(1)) if match else None
-                cl = re.search(r"(?im)^content-length:\s*(\d+)", head)
-                length = int(cl.group(1)) + len(head) + 4 if cl else None
-                if status == 100:  # an interim answer: the real one follows
-                    data, status, length = data.split(b"\r\n\r\n", 1)[1], None, None
-                    continue
-            if length is not None and len(data) >= length:
+            total += len(chunk)
+            if status is None:
+                head += chunk
+                if b"\r\n\r\n" in head:
+                    text, rest = bytes(head).split(b"\r\n\r\n", 1)
+                    text = text.decode("latin-1")
+                    match = re.match(r"HTTP/1\.[01] (\d{3})", text)
+                    status = int(match.group(1)) if match else None
+                    ANSWERS.append(time.monotonic())
+                    if status == 100:  # an interim answer: the real one follows
+                        head, status, total = bytearray(rest), None, len(rest)
+                        continue
+                    cl = re.search(r"(?im)^content-length:\s*(\d+)", text)
+                    length = int(cl.group(1)) + len(text) + 4 if cl else None
+            if length is not None and total >= length:
                 ended = "complete"
                 break
         else:
@@ -171,15 +199,26 @@ def read_response(sock, limit):
         ended = "reset"
     except socket.timeout:
         ended = "timeout"
-    return status, len(data), ended
+    return status, total, ended
 
 
 def exchange(port, request, timeout=60, limit=1 << 62):
+    """Sends while reading, as curl does: a server may answer (and stop
+    reading) before the request is all sent."""
     sock = connect(port, timeout)
+
+    def send():
+        try:
+            sock.sendall(request)
+        except OSError:
+            pass  # answered and closed first
+
+    sender = threading.Thread(target=send, daemon=True)
+    sender.start()
     try:
-        sock.sendall(request)
         return read_response(sock, limit)
     finally:
+        sender.join(timeout)
         sock.close()
 
 
@@ -227,10 +266,17 @@ def case_range64(port):
 case_range64.prepare = prepare_range64
 
 
+_bombs = {}
+
+
 def gzip_bomb(megabytes_inflated):
-    compressor = zlib.compressobj(9, zlib.DEFLATED, 31)  # 31: a gzip stream
-    zeros = b"\0" * MIB
-    return b"".join(compressor.compress(zeros) for _ in range(megabytes_inflated)) + compressor.flush()
+    """Made once (compressing 1 GiB takes seconds): outside the measurement."""
+    if megabytes_inflated not in _bombs:
+        compressor = zlib.compressobj(9, zlib.DEFLATED, 31)  # 31: a gzip stream
+        zeros = b"\0" * MIB
+        _bombs[megabytes_inflated] = (b"".join(compressor.compress(zeros) for _ in range(megabytes_inflated)) +
+                                      compressor.flush())
+    return _bombs[megabytes_inflated]
 
 
 def case_gzip_unknown_path(port):
@@ -248,6 +294,10 @@ def case_gzip_unknown_path(port):
     finally:
         sock.close()
     return status, f"{len(bomb) / 1e6:.1f} MB sent, {ended}"
+
+
+def prepare_bomb(port):
+    gzip_bomb(1024)
 
 
 def case_gzip_render(port):
@@ -281,32 +331,46 @@ def case_compare2(port):
     return statuses[0], f"statuses {statuses}"
 
 
+@functools.cache
+def cubes_body():
+    return dumps(sphere(256, objects=[{"shape": "cube"}] * 230_000))
+
+
 def case_cubes(port):
     """230,000 cubes (~3.7 MiB, within the triangle limit)."""
-    cube = {"shape": "cube"}
-    objects = [cube] * 230_000
-    body = dumps(sphere(256, objects=objects))
+    body = cubes_body()
     status, _, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
     return status, f"{len(body) / MIB:.1f} MiB body, {ended}"
 
 
+@functools.cache
+def keys_body(count):
+    scene = sphere(256)
+    scene.update({f"k{i:06d}": 0 for i in range(count)})
+    return dumps(scene)
+
+
 def case_keys(count):
     def run(port):
-        scene = sphere(256)
-        scene.update({f"k{i:06d}": 0 for i in range(count)})
-        body = dumps(scene)
+        body = keys_body(count)
         status, _, ended = exchange(port, post_json("/v1/render", body), limit=MIB)
         return status, f"{len(body) / 1e3:.0f} KB body, {ended}"
     run.__doc__ = f"A scene whose top-level object has {count:,} unknown keys."
+    run.prepare = lambda port: keys_body(count)
     return run
+
+
+@functools.cache
+def materials_body():
+    scene = sphere(256)
+    scene["materials"] = {f"m{i:05d}": {"diffuse": 0.5} for i in range(20_000)}
+    scene["objects"] = [{"shape": "sphere", "material": "missing"}] * 2_000
+    return dumps(scene)
 
 
 def case_materials(port):
     """20,000 named materials, 2,000 objects naming a missing one."""
-    scene = sphere(256)
-    scene["materials"] = {f"m{i:05d}": {"diffuse": 0.5} for i in range(20_000)}
-    scene["objects"] = [{"shape": "sphere", "material": "missing"}] * 2_000
-    body = dumps(scene)
+    body = materials_body()
     status, got, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
     return status, f"{len(body) / 1e3:.0f} KB body, {got / 1e3:.0f} KB answer, {ended}"
 
@@ -428,11 +492,14 @@ def case_deep(port):
     return status, ended
 
 
+@functools.cache
+def problems_body():
+    return dumps(sphere(256, objects=[{"shape": "sphere", "radius": -1}] * 60_000))
+
+
 def case_many_problems(port):
     """60,000 objects, each with a bad value (a problem per object)."""
-    scene = sphere(256)
-    scene["objects"] = [{"shape": "sphere", "radius": -1}] * 60_000
-    body = dumps(scene)
+    body = problems_body()
     status, got, ended = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
     return status, f"{len(body) / MIB:.1f} MiB body, {got / 1e3:.1f} KB answer, {ended}"
 
@@ -457,6 +524,12 @@ def case_long_url_query(port):
                                 limit=MIB)
     return status, ended
 
+
+# Bodies made before the measurement (building them takes the client seconds).
+case_gzip_unknown_path.prepare = case_gzip_render.prepare = prepare_bomb
+case_cubes.prepare = lambda port: cubes_body()
+case_materials.prepare = lambda port: materials_body()
+case_many_problems.prepare = lambda port: problems_body()
 
 CASES = {
     "range64": case_range64,
@@ -484,7 +557,7 @@ def normal_load(port, requests=40):
     """Median ms of sequential POST /v1/render (sphere 256², a new scene each time)."""
     times = []
     for i in range(requests):
-        body = dumps(sphere(256, background=[i * 1e-12, 0, 0, 1]))
+        body = dumps(sphere(256, background=[next(_unique) * 1e-12, 0, 0, 1]))  # never a cache hit
         start = time.monotonic()
         status, _, _ = exchange(port, post_json("/v1/render", body), limit=64 * MIB)
         if status == 200:
@@ -500,17 +573,21 @@ def run_case(server, name, case):
     sampler, probe = Sampler(server.process.pid), HealthProbe(server.port)
     sampler.start()
     probe.start()
+    ANSWERS.clear()
     start = time.monotonic()
     try:
         status, words = case(server.port)
     except OSError as error:
         status, words = None, f"client error: {error}"
     seconds = time.monotonic() - start
+    # Time to the (last) answer's status line, where the case had one: the
+    # client may go on sending or reading after it.
+    answered = [t for t in ANSWERS if t >= start]
+    to_answer = max(answered) - start if answered and status is not None else None
     time.sleep(0.3)
     sampler.done.set()
-    probe.done.set()
+    probe.stop()
     sampler.join()
-    probe.join()
     health = probe.latencies
     return {
         "case": name,
@@ -518,6 +595,7 @@ def run_case(server, name, case):
         "status": status,
         "answer": words,
         "seconds": round(seconds, 2),
+        "answer_s": round(to_answer, 2) if to_answer is not None else None,
         "rss_growth_mib": round(max(0, sampler.peak - baseline) / MIB),
         "healthz_median_ms": round(statistics.median(health), 1) if health else None,
         "healthz_max_ms": round(max(health), 1) if health else None,
@@ -527,12 +605,14 @@ def run_case(server, name, case):
 
 
 def markdown(rows, before, after):
-    lines = ["| case | what | status | answer | s | RSS growth MiB | /healthz median / max ms (failures) |",
+    lines = ["| case | what | status | answer | s to the answer (case total) | RSS growth MiB | "
+             "/healthz median / max ms (failures) |",
              "|---|---|---|---|---|---|---|"]
     for r in rows:
         health = (f"{r['healthz_median_ms']} / {r['healthz_max_ms']} ({r['healthz_failures']})"
                   if r["healthz_median_ms"] is not None else f"none answered ({r['healthz_failures']})")
-        lines.append(f"| {r['case']} | {r['what']} | {r['status'] or '-'} | {r['answer']} | {r['seconds']} | "
+        took = f"{r['answer_s']} ({r['seconds']})" if r["answer_s"] is not None else f"- ({r['seconds']})"
+        lines.append(f"| {r['case']} | {r['what']} | {r['status'] or '-'} | {r['answer']} | {took} | "
                      f"{r['rss_growth_mib']} | {health} |")
     lines.append("")
     lines.append(f"Normal load (sequential POST /v1/render, sphere 256², median): {before:.2f} ms before the "

@@ -1,6 +1,7 @@
 #include "server/service.h"
 
 #include <algorithm>
+#include <chrono>
 
 #include "server/etag.h"
 
@@ -23,7 +24,11 @@ Limits Service::limits() const {
 }
 
 std::string Service::renderer_identity() const {
-  const std::optional<protocol::Hello> hello = pool ? pool->hello() : std::nullopt;
+  // A request that comes before the first worker's hello waits for it (at
+  // most 10 s, a worker's start), rather than take an ETag without the
+  // identity that would change once the hello came.
+  const std::optional<protocol::Hello> hello =
+      pool ? pool->wait_hello(Clock::now() + std::chrono::seconds(10)) : std::nullopt;
   return hello ? glint::renderer_identity(hello->gl) : std::string();
 }
 

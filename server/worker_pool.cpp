@@ -412,6 +412,16 @@ std::optional<protocol::Hello> WorkerPool::hello() const {
   return hello_;
 }
 
+std::optional<protocol::Hello> WorkerPool::wait_hello(Clock::time_point until) const {
+  std::unique_lock lock(mutex_);
+  while (!hello_ && !stopping_ && Clock::now() < until) {
+    lock.unlock();
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    lock.lock();
+  }
+  return hello_;
+}
+
 std::optional<Limits> WorkerPool::gl_limits() const {
   std::lock_guard lock(mutex_);
   if (!hello_) return std::nullopt;

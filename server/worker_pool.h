@@ -70,6 +70,8 @@ class WorkerPool {
 
   bool ready() const;  // every worker has said hello
   std::optional<protocol::Hello> hello() const;  // the latest successful hello
+  // hello(), waiting for the first one until `until` (not once shut down).
+  std::optional<protocol::Hello> wait_hello(Clock::time_point until) const;
   std::optional<Limits> gl_limits() const;        // its GL limits, without copying the rest
   std::vector<WorkerStatus> workers() const;
   std::size_t queue_depth() const;

@@ -137,7 +137,8 @@ std::string spot_square(const std::string& extra, int size = 256) {
 }
 
 int subdivisions(const std::string& text) {
-  const Shape& s = resolve_detail(parse_ok(text)).objects[0].shape;
+  const Scene resolved = resolve_detail(parse_ok(text));  // held: the shape is a reference into it
+  const Shape& s = resolved.objects[0].shape;
   EXPECT_EQ(s.subdivisions[0], s.subdivisions[1]);
   return s.subdivisions[0];
 }

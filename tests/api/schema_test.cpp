@@ -208,28 +208,48 @@ void expect_each_key_parses(const json& properties,
 
 TEST(Schema, EveryKeyItListsIsAcceptedByTheParser) {
   const json& defs = schema()["$defs"];
-  expect_each_key_parses(schema()["properties"], [](auto& k, auto& v) { return json{{k, v}}; });
+  // Documents built by assignment: nested brace initialisers of nlohmann
+  // 3.11.2 leak an array under clang 14 (LeakSanitizer, asan preset).
+  expect_each_key_parses(schema()["properties"], [](auto& k, auto& v) {
+    json document = json::object();
+    document[k] = v;
+    return document;
+  });
   expect_each_key_parses(defs["camera"]["properties"], [](auto& k, auto& v) {
-    return json{{"camera", {{k, v}}}};
+    json document = json::object();
+    document["camera"][k] = v;
+    return document;
   });
   expect_each_key_parses(defs["lightModel"]["properties"], [](auto& k, auto& v) {
-    return json{{"lightModel", {{k, v}}}};
+    json document = json::object();
+    document["lightModel"][k] = v;
+    return document;
   });
   expect_each_key_parses(defs["light"]["properties"], [](auto& k, auto& v) {
-    return json{{"lights", {{{k, v}}}}};
+    json light = json::object();
+    light[k] = v;
+    json document = json::object();
+    document["lights"].push_back(light);
+    return document;
   });
   expect_each_key_parses(defs["material"]["properties"], [](auto& k, auto& v) {
-    return json{{"materials", {{"m", {{k, v}}}}}};
+    json document = json::object();
+    document["materials"]["m"][k] = v;
+    return document;
   });
   for (const json& branch : defs["object"]["oneOf"]) {
     const json shape = branch["properties"]["shape"]["const"];
     const json positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     expect_each_key_parses(branch["properties"], [&](auto& k, auto& v) {
-      json object = {{"shape", shape}, {k, v}};
+      json object = json::object();
+      object["shape"] = shape;
+      object[k] = v;
       if (shape == "mesh") object["positions"] = positions;
       if (k == "normals") object["normals"] = positions;
-      if (k == "indices") object["indices"] = {0, 1, 2};
-      return json{{"objects", {object}}};
+      if (k == "indices") object["indices"] = json::array({0, 1, 2});
+      json document = json::object();
+      document["objects"].push_back(object);
+      return document;
     });
   }
 }
