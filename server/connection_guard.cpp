@@ -1,5 +1,6 @@
 #include "server/connection_guard.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -219,6 +220,13 @@ ProblemDetails too_many_connections_problem(int max_connections) {
                       1);
 }
 
+ProblemDetails too_busy_problem(std::int64_t max_body_in_flight) {
+  return make_problem(503, "too_busy", "Too Busy",
+                      "request bodies of " + std::to_string(max_body_in_flight) +
+                          " bytes in all are already being read or handled (--max-body-in-flight); retry shortly",
+                      1);
+}
+
 ProblemDetails shutting_down_problem() {
   return make_problem(503, "shutting_down", "Shutting down",
                       "the server is shutting down; this request was not handled, retry on another replica", 1);
@@ -227,5 +235,7 @@ ProblemDetails shutting_down_problem() {
 ProblemDetails truncated_head_problem() {
   return make_problem(400, "bad_request", "Bad Request", "the connection ended before the request head's blank line");
 }
+
+int advertised_keep_alive_s(int keep_alive_ms) { return std::max(1, (keep_alive_ms - 1000) / 1000); }
 
 }  // namespace glint

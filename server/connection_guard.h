@@ -52,10 +52,17 @@ std::string refusal_response(ProblemDetails problem);
 // The problems the reactor answers on its own, with stable codes.
 ProblemDetails request_timeout_problem(const char* what, int timeout_ms);  // 408 request_timeout
 ProblemDetails too_many_connections_problem(int max_connections);      // 503 too_many_connections
+ProblemDetails too_busy_problem(std::int64_t max_body_in_flight);      // 503 too_busy
 ProblemDetails shutting_down_problem();                                   // 503 shutting_down
 ProblemDetails truncated_head_problem();                                  // 400 bad_request
 
 // The name of a fresh request id (16 hex digits).
 std::string new_request_id();
+
+// The idle time the Keep-Alive header advertises (whole seconds): at least a
+// second under --keep-alive-ms, when the server closes, so that a client
+// reusing a connection at the advertised limit does not meet the close
+// (Node's agent stops reusing a second before the hint). Never under 1.
+int advertised_keep_alive_s(int keep_alive_ms);
 
 }  // namespace glint

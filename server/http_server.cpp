@@ -39,6 +39,7 @@ struct Connection {
   std::string out;             // bytes the reactor still has to write (a refusal, 100 Continue)
   std::size_t out_at = 0;
   bool refused = false;        // `out` is a refusal: linger and close after it
+  std::int64_t body_held = 0;  // of --max-body-in-flight, from the head's end until the response
   std::uint32_t events = 0;    // registered with epoll (0: not registered)
   std::string remote_ip = "127.0.0.1", local_ip = "127.0.0.1";
   int remote_port = 0, local_port = 0;
@@ -279,7 +280,7 @@ void HttpServer::configure() {
   router_.set_tcp_nodelay(true);
   // Only the Keep-Alive header's text: the reactor keeps connections itself.
   router_.set_keep_alive_max_count(1'000'000);
-  router_.set_keep_alive_timeout(std::max(1, options.keep_alive_ms / 1000));
+  router_.set_keep_alive_timeout(advertised_keep_alive_s(options.keep_alive_ms));
   // A backstop for bodies with Content-Length; chunked bodies are counted by
   // the render route itself (cpp-httplib does not bound them).
   router_.set_payload_max_length(static_cast<std::size_t>(options.max_body));
@@ -536,6 +537,11 @@ void HttpServer::reactor_loop() {
 
   std::unordered_map<Connection*, std::unique_ptr<Connection>> live;
   int at_pool = 0, refusing = 0;
+  std::int64_t bodies_held = 0;  // the sum of body_held: within --max-body-in-flight
+  auto let_go = [&](Connection* c) {
+    bodies_held -= c->body_held;
+    c->body_held = 0;
+  };
   bool draining = false;
   Clock::time_point now = Clock::now();
 
@@ -549,6 +555,7 @@ void HttpServer::reactor_loop() {
     c.events = want;
   };
   auto close_now = [&](Connection* c) {
+    let_go(c);
     ::close(c->fd);  // leaves the epoll set with it
     if (c->refused_at_accept) --refusing;
     else service_.metrics.connection_closed();
@@ -587,6 +594,7 @@ void HttpServer::reactor_loop() {
     return true;
   };
   auto refuse = [&](Connection* c, ProblemDetails problem) {
+    let_go(c);
     service_.metrics.count_refusal(problem.code);
     c->out = refusal_response(std::move(problem));
     c->out_at = 0;
@@ -616,6 +624,15 @@ void HttpServer::reactor_loop() {
         refuse(c, std::move(check.problem));
         return false;
       }
+      // Its body is held from here until the response: a chunked one at
+      // --max-body, since its length is not known before it is read.
+      std::int64_t body = check.chunked ? options.max_body : check.body_length;
+      if (body > 0 && bodies_held + body > options.max_body_in_flight) {
+        refuse(c, too_busy_problem(options.max_body_in_flight));
+        return false;
+      }
+      c->body_held = body;
+      bodies_held += body;
       c->check = std::move(check);
       if (c->in.size() - c->check.consumed < static_cast<std::size_t>(c->check.body_length)) {
         c->state = Connection::State::body;
@@ -729,6 +746,7 @@ void HttpServer::reactor_loop() {
       --at_pool;
       Connection* c = owned.get();
       live.emplace(c, std::move(owned));
+      let_go(c);  // its request is answered
       c->state = Connection::State::head;
       if (!keep) {
         linger(c);
@@ -766,7 +784,8 @@ void HttpServer::reactor_loop() {
     for (auto& [c, owned] : live)
       if (now >= c->deadline) due.push_back(c);
     for (Connection* c : due) {
-      if (c->state == Connection::State::closing || (c->state == Connection::State::head && c->idle)) close_now(c);
+      if (c->state == Connection::State::closing) close_now(c);
+      else if (c->state == Connection::State::head && c->idle) linger(c);  // FIN, then a request in flight is read, not reset
       else if (c->state == Connection::State::head) refuse(c, request_timeout_problem("head", options.head_timeout_ms));
       else refuse(c, request_timeout_problem("body", options.body_timeout_ms));
     }

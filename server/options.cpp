@@ -3,8 +3,9 @@
 #include <charconv>
 #include <filesystem>
 #include <functional>
-#include <thread>
 #include <vector>
+
+#include "renderer/cpus.h"
 
 extern char** environ;
 
@@ -57,7 +58,7 @@ const std::vector<Flag>& flags() {
          return std::nullopt;
        }},
       {"port", "TCP port (default 8080; 0 picks a free one)", integer(&ServeOptions::port, 0, 65535)},
-      {"workers", "render worker processes (default: one per core)", integer(&ServeOptions::workers, 1, 256)},
+      {"workers", "render worker processes (default: one per CPU this process may use)", integer(&ServeOptions::workers, 1, 256)},
       {"queue", "render requests that may wait for a worker before 503 (default 64)",
        integer(&ServeOptions::queue, 0, 100000)},
       {"max-body", "largest request body in bytes (default 4194304)",
@@ -92,6 +93,10 @@ const std::vector<Flag>& flags() {
        integer(&ServeOptions::http_threads, 4, 10000)},
       {"max-connections", "client connections open at once; past it 503 (default 1024, below the fd limit)",
        integer(&ServeOptions::max_connections, 1, 1'000'000)},
+      {"max-body-in-flight",
+       "bytes of request bodies read or handled at once (chunked ones count as --max-body); past it 503 "
+       "(default 4 x --max-body)",
+       integer(&ServeOptions::max_body_in_flight, 1, std::int64_t{1} << 40)},
       {"max-head-bytes", "largest request line + headers in bytes; past it 431 (default 16384)",
        integer(&ServeOptions::max_head_bytes, 256, 1 << 20)},
       {"max-headers", "most header fields in a request; past it 431 (default 100)",
@@ -165,7 +170,11 @@ std::variant<ServeOptions, OptionsHelp, std::string> parse_serve_options(
     }
     if (auto error = flag->set(options, value)) return "--" + name + ": " + *error;
   }
-  if (options.workers == 0) options.workers = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (options.workers == 0) options.workers = usable_cpus();
+  if (options.max_body_in_flight == 0) options.max_body_in_flight = 4 * options.max_body;
+  if (options.max_body_in_flight < options.max_body)
+    return "--max-body-in-flight (" + std::to_string(options.max_body_in_flight) + ") must be at least --max-body (" +
+           std::to_string(options.max_body) + "): one largest body must fit";
   return options;
 }
 

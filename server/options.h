@@ -40,6 +40,10 @@ struct ServeOptions {
   int http_threads = 128;  // complete requests handled at once (slow clients hold none)
   // The connection guard (server/connection_guard.h): what one connection may cost.
   int max_connections = 1024;  // open at once; past it: 503 too_many_connections (clamped below the fd limit)
+  // Bytes of request bodies being read or handled at once (a chunked body
+  // counts as --max-body, its length unknown); past it: 503 too_busy. What
+  // parsing can cost in sum is ~30x this. 0 before parsing: 4 x max_body.
+  std::int64_t max_body_in_flight = 0;
   int max_head_bytes = 16 << 10;  // request line + headers; past it: 431
   int max_headers = 100;          // header fields; past it: 431
   int head_timeout_ms = 10'000;   // a whole request head, from its first byte; past it: 408

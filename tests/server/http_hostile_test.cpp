@@ -387,6 +387,72 @@ TEST(HttpBrowser, CorsForExactlyTheOriginsNamed) {
   EXPECT_NE(preflight->get_header_value("Access-Control-Allow-Headers").find("Content-Type"), std::string::npos);
 }
 
+TEST(HttpLimits, BodiesInFlightAreBoundedInSum) {
+  // --max-body 1000, --max-body-in-flight 2000: two bodies being sent hold
+  // the budget; a third is 503 too_busy at once (unread), a chunked one too
+  // (it counts as --max-body); requests without a body are served; once one
+  // body is answered its bytes are free again.
+  ServerProcess server({"--workers", "1", "--max-body", "1000", "--max-body-in-flight", "2000"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  const std::string head = "POST /v1/render HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n";
+  std::string body = R"({"width": 8, "height": 8})";
+  body.resize(1000, ' ');
+  Raw first(server.port()), second(server.port());
+  ASSERT_TRUE(first.send(head + "Content-Length: 1000\r\n\r\n" + body.substr(0, 10)));
+  ASSERT_TRUE(second.send(head + "Content-Length: 1000\r\n\r\n" + body.substr(0, 10)));
+  auto client = server.client();
+  ASSERT_TRUE(eventually([&] {
+    Raw third(server.port());
+    third.send(head + "Content-Length: 1000\r\n\r\n" + body);
+    std::string response = third.response();
+    if (status_of(response) != 503) return false;  // until both heads are read
+    EXPECT_EQ(code_of(response), "too_busy") << response;
+    EXPECT_NE(body_of(response).find("2000 bytes"), std::string::npos) << response;
+    EXPECT_NE(body_of(response).find("--max-body-in-flight"), std::string::npos) << response;
+    EXPECT_EQ(header_of(response, "Retry-After"), "1");
+    return true;
+  }, 20s));
+  Raw chunked(server.port());
+  chunked.send(head + "Transfer-Encoding: chunked\r\n\r\n5\r\n{\"a\":\r\n");
+  EXPECT_EQ(code_of(chunked.response()), "too_busy");
+  auto health = client.Get("/healthz");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200) << "a request without a body needs none of the budget";
+
+  ASSERT_TRUE(first.send(body.substr(10)));
+  EXPECT_EQ(status_of(first.response()), 200);
+  Raw fourth(server.port());
+  fourth.send(head + "Content-Length: 1000\r\n\r\n" + body);
+  EXPECT_EQ(status_of(fourth.response()), 200) << "the first body's bytes were given back";
+  EXPECT_GE(metrics_value(client, "glint_http_refused_total{reason=\"too_busy\"}").value_or(0), 2);
+}
+
+TEST(HttpKeepAlive, ReusableAtTheAdvertisedTimeoutThenClosedWithAFin) {
+  // A client that reuses an idle connection exactly when the Keep-Alive
+  // header says it may must not meet the server's close (that is the
+  // ECONNRESET a browser test once got): the header advertises a second
+  // under --keep-alive-ms, and the close is a FIN, never a reset.
+  EXPECT_EQ(advertised_keep_alive_s(5000), 4);
+  EXPECT_EQ(advertised_keep_alive_s(3000), 2);
+  EXPECT_EQ(advertised_keep_alive_s(1500), 1);
+  EXPECT_EQ(advertised_keep_alive_s(1), 1);
+  ServerProcess server({"--workers", "1", "--keep-alive-ms", "3000"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  Raw raw(server.port());
+  const std::string request = "GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  raw.send(request);
+  std::string first = raw.response();
+  ASSERT_EQ(status_of(first), 200) << first;
+  EXPECT_EQ(header_of(first, "Keep-Alive").rfind("timeout=2", 0), 0u) << first;
+  std::this_thread::sleep_for(2s);  // the advertised idle time; the server keeps it 3 s
+  ASSERT_TRUE(raw.send(request));
+  std::string second = raw.response();
+  EXPECT_EQ(status_of(second), 200) << "reused at the advertised timeout: " << second;
+  // Then left idle past 3 s: the server closes with a FIN (recv sees the end).
+  EXPECT_EQ(raw.response(), "");
+  EXPECT_FALSE(raw.reset()) << "an idle close must not reset the connection";
+}
+
 TEST(HttpLimits, PastTheConnectionCapIs503AndServingGoesOn) {
   ServerProcess server({"--workers", "1", "--max-connections", "8"});
   ASSERT_TRUE(server.wait_ready()) << server.stderr_text();

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "renderer/cpus.h"
+
 namespace glint {
 namespace {
 
@@ -94,6 +96,20 @@ TEST(ServeOptions, ConnectionBoundsFromFlagOrEnvironment) {
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-connections", "0"})));
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-head-bytes", "100"})));  // below 256
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--head-timeout-ms", "0"})));
+}
+
+TEST(ServeOptions, BodiesInFlightDefaultToFourLargestAndHoldAtLeastOne) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).max_body_in_flight, 16 << 20);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--max-body", "1000"})).max_body_in_flight, 4000);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--max-body-in-flight", "5000000"})).max_body_in_flight, 5000000);
+  auto result = parse({"--max-body", "1000", "--max-body-in-flight", "999"});
+  ASSERT_TRUE(std::holds_alternative<std::string>(result));
+  EXPECT_NE(std::get<std::string>(result).find("must be at least --max-body (1000)"), std::string::npos)
+      << std::get<std::string>(result);
+}
+
+TEST(ServeOptions, WorkersDefaultToTheCpusThisProcessMayUse) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).workers, usable_cpus());
 }
 
 TEST(ServeOptions, AllowOriginRepeatsAndFlagsReplaceTheEnvironment) {
