@@ -19,14 +19,10 @@ Python 3 standard library only; 127.0.0.1 only.
 import argparse
 import http.client
 import json
-import os
-import re
-import subprocess
-import sys
 import threading
 import time
 
-MIB = 1 << 20
+from glint_process import MIB, Server, descendants, rss
 
 
 def scene(size, shininess, diffuse=1.0):
@@ -36,36 +32,11 @@ def scene(size, shininess, diffuse=1.0):
                                                          "shininess": shininess}}]}
 
 
-def rss(pid):
-    try:
-        with open(f"/proc/{pid}/status") as f:
-            for line in f:
-                if line.startswith("VmRSS:"):
-                    return int(line.split()[1]) * 1024
-    except OSError:
-        pass
-    return 0
-
-
-def children(pid):
-    """The processes whose parent is pid (the render workers)."""
-    found = []
-    for entry in os.listdir("/proc"):
-        if entry.isdigit():
-            try:
-                with open(f"/proc/{entry}/stat") as f:
-                    if int(f.read().rsplit(")", 1)[1].split()[1]) == pid:
-                        found.append(int(entry))
-            except (OSError, IndexError, ValueError):
-                pass
-    return found
-
-
 class Sampler(threading.Thread):
     def __init__(self, pid):
         super().__init__(daemon=True)
         self.pid, self.done = pid, threading.Event()
-        self.workers = children(pid)
+        self.workers = descendants(pid)
         self.base_server, self.base_tree = rss(pid), self.tree()
         self.peak_server, self.peak_tree = self.base_server, self.base_tree
 
@@ -116,36 +87,17 @@ def main():
     parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --), e.g. --deadline-ms 300000 "
                         "on a loaded machine, where a 4096x4096 render can take longer than the default 30 s")
     args = parser.parse_args()
-    server = subprocess.Popen([args.glint, "serve", "--host", "127.0.0.1", "--port", "0", "--workers", "2"]
-                              + args.serve_args,
-                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+    server = Server(args.glint, ["--workers", "2"] + args.serve_args, "compare_memory")
     try:
-        port = None
-        while port is None:
-            line = server.stdout.readline()
-            if not line:
-                sys.exit("compare_memory: glint serve did not start")
-            match = re.search(r"listening on http://127\.0\.0\.1:(\d+)", line)
-            port = int(match.group(1)) if match else None
-        threading.Thread(target=server.stdout.read, daemon=True).start()
-        for _ in range(200):  # every worker up
-            try:
-                c = http.client.HTTPConnection("127.0.0.1", port, timeout=5)
-                c.request("GET", "/readyz")
-                if c.getresponse().status == 200:
-                    break
-            except OSError:
-                pass
-            time.sleep(0.1)
+        server.wait_ready()
         body = lambda s1, s2: json.dumps({"a": scene(args.size, s1), "b": scene(args.size, s2), "heatmap": True})
         one = [body(40, 10)]
         two = [body(30, 20), body(50, 5)]
         for name, bodies in [("1x cold", one), ("1x warm", one), ("2x cold", two), ("2x warm", two)]:
-            row = run_case(server.pid, port, bodies)
+            row = run_case(server.pid, server.port, bodies)
             print(json.dumps({"case": name, **row}), flush=True)
     finally:
-        server.terminate()
-        server.wait(timeout=30)
+        server.stop()
 
 
 if __name__ == "__main__":

@@ -29,77 +29,18 @@ import os
 import re
 import socket
 import statistics
-import subprocess
 import sys
 import threading
 import time
 import urllib.parse
 import zlib
 
-SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from glint_process import HOST, MIB, SOURCE, Server, tree_rss
+
 SPHERE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
-HOST = "127.0.0.1"
-MIB = 1 << 20
 
 
 # ---------------------------------------------------------------- the server
-
-class Server:
-    def __init__(self, glint, extra):
-        self.process = subprocess.Popen(
-            [glint, "serve", "--host", HOST, "--port", "0", "--workers", "2"] + extra,
-            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-        self.port = None
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline and self.port is None:
-            line = self.process.stdout.readline()
-            if not line:
-                break
-            match = re.search(r"listening on http://127\.0\.0\.1:(\d+)", line)
-            if match:
-                self.port = int(match.group(1))
-        if self.port is None:
-            self.stop()
-            sys.exit("hostile: glint serve did not report its port")
-        threading.Thread(target=self.process.stdout.read, daemon=True).start()  # drain
-
-    def alive(self):
-        return self.process.poll() is None
-
-    def stop(self):
-        self.process.terminate()
-        try:
-            self.process.wait(timeout=20)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
-            self.process.wait(timeout=5)
-
-
-def tree_rss(root):
-    """Sum of VmRSS (bytes) over root and its descendants."""
-    children = {}
-    for entry in os.listdir("/proc"):
-        if not entry.isdigit():
-            continue
-        try:
-            with open(f"/proc/{entry}/stat") as f:
-                fields = f.read().rsplit(")", 1)[1].split()
-            children.setdefault(int(fields[1]), []).append(int(entry))
-        except OSError:
-            pass
-    total, todo = 0, [root]
-    while todo:
-        pid = todo.pop()
-        todo.extend(children.get(pid, []))
-        try:
-            with open(f"/proc/{pid}/status") as f:
-                for line in f:
-                    if line.startswith("VmRSS:"):
-                        total += int(line.split()[1]) * 1024
-        except OSError:
-            pass
-    return total
-
 
 class Sampler(threading.Thread):
     """Peak tree RSS, sampled every 10 ms."""
@@ -648,7 +589,7 @@ def main():
     parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --)")
     args = parser.parse_args()
     names = args.only.split(",") if args.only else list(CASES)
-    server = Server(args.glint, args.serve_args)
+    server = Server(args.glint, ["--workers", "2"] + args.serve_args, "hostile")
     rows = []
     try:
         before = normal_load(server.port)

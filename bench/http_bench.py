@@ -29,7 +29,8 @@ import sys
 import threading
 import time
 
-SOURCE = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+from glint_process import SOURCE, Server
+
 SCENE_FILE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
 SIZES = (256, 512, 1024)
 
@@ -50,37 +51,6 @@ def scene_body(size):
         n = next(_serial)
     scene["background"] = [n * 1e-12, 0, 0, 1]
     return json.dumps(scene).encode()
-
-
-class Server:
-    """`glint serve` on a free loopback port; stopped with SIGTERM, bounded."""
-
-    def __init__(self, glint, workers):
-        self.process = subprocess.Popen(
-            [glint, "serve", "--host", "127.0.0.1", "--port", "0", "--workers", str(workers),
-             "--cache-bytes", "0", "--queue", "256"],
-            stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-        self.port = None
-        deadline = time.monotonic() + 30
-        while time.monotonic() < deadline:
-            line = self.process.stdout.readline()
-            if not line:
-                break
-            match = re.search(r"listening on http://127\.0\.0\.1:(\d+)", line)
-            if match:
-                self.port = int(match.group(1))
-                break
-        if self.port is None:
-            self.stop()
-            sys.exit("http_bench: glint serve did not report its port")
-
-    def stop(self):
-        self.process.terminate()
-        try:
-            self.process.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            self.process.kill()
-            self.process.wait(timeout=5)
 
 
 def post(connection, body, timings=None):
@@ -176,7 +146,7 @@ def main():
 
     results, breakdowns = {}, {}
     for workers in (1, 2):
-        server = Server(glint, workers)
+        server = Server(glint, ["--workers", str(workers), "--cache-bytes", "0", "--queue", "256"], "http_bench")
         try:
             wait_ready(server.port, scene_body(256))
             for size in SIZES:
