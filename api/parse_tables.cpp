@@ -40,7 +40,7 @@ constexpr Field<Scene> kSceneFields[] = {
       .min = 1, .max_limit = LimitRef::max_samples, .power_of_two = true},
      &Scene::samples},
     {{.name = "format", .type = T::string,
-      .description = "png: 8-bit RGBA; png16: 16-bit RGBA; exr: 32-bit float RGBA",
+      .description = "png: 8-bit; png16: 16-bit; exr: 32-bit float; RGB when every pixel is opaque, else RGBA",
       .enum_values = kImageFormatNames},
      &Scene::format},
     {{.name = "pngCompression", .type = T::integer,

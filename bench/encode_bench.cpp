@@ -2,7 +2,9 @@
 // OpenImageIO's libpng/zlib writer at zlib levels 1, 6 (its default) and 9
 // against glint's libdeflate writer (renderer/png_encoder.h) at levels 0-9
 // and each PNG filter, on the same rendered images. Reports time and bytes
-// (the "bytes" counter) side by side in one run.
+// (the "bytes" counter) side by side in one run. channels/<preset>/rgb and
+// /rgba: every preset at the default level, as encoded (opaque: RGB) and
+// with one alpha made 254 so that the same pixels are written as RGBA.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -47,6 +49,30 @@ void bench_libdeflate(benchmark::State& state, int image, int level, PngFilter f
   state.counters["bytes"] = static_cast<double>(bytes);
 }
 
+// Every preset as rendered (opaque ones RGB), and the same pixels forced to RGBA.
+const std::vector<std::pair<std::string, Image>>& preset_images() {
+  static const auto rendered = [] {
+    Renderer renderer;
+    std::vector<std::pair<std::string, Image>> out;
+    for (const PresetInfo& preset : list_presets()) {
+      Scene scene = *parse_scene(*preset_scene(preset.name)).scene;
+      scene.format = ImageFormat::png;
+      out.emplace_back(preset.name, renderer.render(scene));
+    }
+    return out;
+  }();
+  return rendered;
+}
+
+void bench_channels(benchmark::State& state, std::size_t preset, bool force_alpha) {
+  Image pixels = preset_images()[preset].second;
+  if (force_alpha && stored_channels(pixels) == 3) pixels.rgba8[3] = 254;
+  std::size_t bytes = 0;
+  for (auto _ : state) bytes = encode_image(pixels).size();
+  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["channels"] = stored_channels(pixels);
+}
+
 const char* filter_name(PngFilter filter) {
   static const char* kNames[] = {"none", "sub", "up", "average", "paeth"};
   return kNames[static_cast<int>(filter)];
@@ -67,6 +93,11 @@ int register_all() {
                                      bench_libdeflate, image, level, filter)
             ->Unit(benchmark::kMillisecond);
   }
+  for (std::size_t preset = 0; preset < list_presets().size(); ++preset)
+    for (bool force_alpha : {false, true})
+      benchmark::RegisterBenchmark(("channels/" + list_presets()[preset].name + (force_alpha ? "/rgba" : "/rgb")).c_str(),
+                                   bench_channels, preset, force_alpha)
+          ->Unit(benchmark::kMillisecond);
   return 0;
 }
 

@@ -13,6 +13,7 @@
 #include <string>
 #include <type_traits>
 
+#include "renderer/encoded_input.h"
 #include "renderer/error.h"
 
 namespace glint {
@@ -57,15 +58,18 @@ const std::vector<std::uint8_t>& inferno_table() {
 // The one definition of image error, accumulated a row at a time.
 class ErrorSum {
  public:
-  // `channels` samples a pixel, of which the first (up to) three count.
-  ErrorSum(int width, int height, int channels)
-      : width_(width), height_(height), channels_(channels), compared_(std::min(channels, kCompared)) {}
+  // a and b sample a pixel in channels_a and channels_b samples (an opaque
+  // image may have no alpha): the first three count.
+  ErrorSum(int width, int height, int channels_a, int channels_b)
+      : width_(width), height_(height), channels_a_(channels_a), channels_b_(channels_b),
+        compared_(std::min({channels_a, channels_b, kCompared})) {}
 
-  // Row y of both images, samples times to_levels in 8-bit levels. heat_rgb,
+  // Row y of both images, samples times to_levels in 8-bit levels (full_scale
+  // a sample's largest value: the alpha of an image without one). heat_rgb,
   // when given, receives the row of the heat map.
   template <class T>
-  void add_row(int y, const T* a, const T* b, double to_levels, std::uint8_t* heat_rgb) {
-    for (int x = 0; x < width_; ++x, a += channels_, b += channels_) {
+  void add_row(int y, const T* a, const T* b, double to_levels, double full_scale, std::uint8_t* heat_rgb) {
+    for (int x = 0; x < width_; ++x, a += channels_a_, b += channels_b_) {
       double largest = 0;
       for (int c = 0; c < compared_; ++c) {
         const double error = std::abs(static_cast<double>(a[c]) - static_cast<double>(b[c])) * to_levels;
@@ -76,7 +80,8 @@ class ErrorSum {
       for (int t = 0; t < 3; ++t) over_[t] += largest > kThresholds[t] + kThresholdMargin;
       if (largest > max_) {
         max_ = largest;
-        worst_ = WorstPixel{x, y, levels(a, to_levels), levels(b, to_levels)};
+        worst_ = WorstPixel{x, y, levels(a, channels_a_, to_levels, full_scale),
+                            levels(b, channels_b_, to_levels, full_scale)};
       }
       if (heat_rgb != nullptr) {
         const double step = std::min(std::round(largest * kHeatSteps / kHeatFullScale), double{kHeatSteps});
@@ -103,21 +108,25 @@ class ErrorSum {
 
 
  private:
+  // RGBA; an RGB pixel is opaque.
   template <class T>
-  std::array<double, 4> levels(const T* pixel, double to_levels) const {
+  static std::array<double, 4> levels(const T* pixel, int channels, double to_levels, double full_scale) {
     std::array<double, 4> out{};
-    for (int c = 0; c < std::min(channels_, 4); ++c) out[c] = rounded(static_cast<double>(pixel[c]) * to_levels);
+    for (int c = 0; c < std::min(channels, 4); ++c) out[c] = rounded(static_cast<double>(pixel[c]) * to_levels);
+    if (channels == 3) out[3] = rounded(full_scale * to_levels);
     return out;
   }
 
-  int width_, height_, channels_, compared_;
+  int width_, height_, channels_a_, channels_b_, compared_;
   double sum_ = 0, sum_squares_ = 0, max_ = 0;
   std::int64_t over_[3] = {0, 0, 0};
   std::optional<WorstPixel> worst_;
 };
 
+// Same size, and channels that compare: the same count, or both at least RGB
+// (an opaque image is encoded without alpha).
 void check_same_shape(int aw, int ah, int ac, int bw, int bh, int bc) {
-  if (aw != bw || ah != bh || ac != bc)
+  if (aw != bw || ah != bh || (ac != bc && std::min(ac, bc) < kCompared))
     throw Error("compare: images differ in shape: " + std::to_string(aw) + "x" + std::to_string(ah) + "x" +
                 std::to_string(ac) + " and " + std::to_string(bw) + "x" + std::to_string(bh) + "x" +
                 std::to_string(bc));
@@ -127,13 +136,10 @@ void check_same_shape(int aw, int ah, int ac, int bw, int bh, int bc) {
 // An encoded image opened for reading a few rows at a time.
 class Decoder {
  public:
-  explicit Decoder(const std::vector<std::uint8_t>& bytes) : source_(bytes.data(), bytes.size()) {
-    const bool png = bytes.size() >= 4 && std::memcmp(bytes.data(), "\x89PNG", 4) == 0;
-    const char* name = png ? "image.png" : "image.exr";
-    input_ = OIIO::ImageInput::open(name, nullptr, &source_);
-    if (!input_) throw Error(std::string("OpenImageIO: cannot decode ") + name + ": " + OIIO::geterror());
-  }
+  explicit Decoder(const std::vector<std::uint8_t>& bytes)
+      : source_(bytes.data(), bytes.size()), input_(open_encoded(bytes, source_)) {}
   const OIIO::ImageSpec& spec() const { return input_->spec(); }
+  int channels() const { return spec().nchannels; }
   void read(int y_begin, int y_end, OIIO::TypeDesc type, void* out) {
     if (!input_->read_scanlines(0, 0, y_begin, y_end, 0, 0, spec().nchannels, type, out))
       throw Error("OpenImageIO: reading rows " + std::to_string(y_begin) + ".." + std::to_string(y_end) +
@@ -170,11 +176,12 @@ class HeatmapWriter {
 
 template <class T>
 void compare_strips(Decoder& a, Decoder& b, ErrorSum& sum, HeatmapWriter* heat) {
-  const int width = a.spec().width, height = a.spec().height, channels = a.spec().nchannels;
+  const int width = a.spec().width, height = a.spec().height;
   const OIIO::TypeDesc type = std::is_same_v<T, float> ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8;
-  const double to_levels = std::is_same_v<T, float> ? kLevels : 1;
-  const std::size_t row_samples = static_cast<std::size_t>(width) * channels;
-  std::vector<T> strip_a(row_samples * kStripRows), strip_b(row_samples * kStripRows);
+  const double to_levels = std::is_same_v<T, float> ? kLevels : 1, full_scale = std::is_same_v<T, float> ? 1 : 255;
+  const std::size_t row_a = static_cast<std::size_t>(width) * a.channels();
+  const std::size_t row_b = static_cast<std::size_t>(width) * b.channels();
+  std::vector<T> strip_a(row_a * kStripRows), strip_b(row_b * kStripRows);
   std::vector<std::uint8_t> heat_rows(heat ? static_cast<std::size_t>(width) * 3 * kStripRows : 0);
   for (int y_begin = 0; y_begin < height; y_begin += kStripRows) {
     const int y_end = std::min(height, y_begin + kStripRows);
@@ -182,7 +189,7 @@ void compare_strips(Decoder& a, Decoder& b, ErrorSum& sum, HeatmapWriter* heat) 
     b.read(y_begin, y_end, type, strip_b.data());
     for (int y = y_begin; y < y_end; ++y) {
       const std::size_t row = static_cast<std::size_t>(y - y_begin);
-      sum.add_row(y, &strip_a[row * row_samples], &strip_b[row * row_samples], to_levels,
+      sum.add_row(y, &strip_a[row * row_a], &strip_b[row * row_b], to_levels, full_scale,
                   heat ? &heat_rows[row * width * 3] : nullptr);
     }
     if (heat) heat->write(y_begin, y_end, heat_rows.data());
@@ -193,10 +200,10 @@ void compare_strips(Decoder& a, Decoder& b, ErrorSum& sum, HeatmapWriter* heat) 
 
 ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b) {
   check_same_shape(a.width, a.height, a.channels, b.width, b.height, b.channels);
-  ErrorSum sum(a.width, a.height, a.channels);
-  const std::size_t row_samples = static_cast<std::size_t>(a.width) * a.channels;
-  for (int y = 0; y < a.height; ++y)
-    sum.add_row(y, &a.pixels[y * row_samples], &b.pixels[y * row_samples], kLevels, nullptr);
+  ErrorSum sum(a.width, a.height, a.channels, b.channels);
+  const std::size_t row_a = static_cast<std::size_t>(a.width) * a.channels;
+  const std::size_t row_b = static_cast<std::size_t>(b.width) * b.channels;
+  for (int y = 0; y < a.height; ++y) sum.add_row(y, &a.pixels[y * row_a], &b.pixels[y * row_b], kLevels, 1, nullptr);
   return sum.result();
 }
 
@@ -205,10 +212,10 @@ ImageComparison compare_images(const Image& a, const Image& b) {
     if (image->rgba8.size() != static_cast<std::size_t>(image->width) * image->height * 4)
       throw Error("compare: not an 8-bit RGBA image");
   check_same_shape(a.width, a.height, 4, b.width, b.height, 4);
-  ErrorSum sum(a.width, a.height, 4);
+  ErrorSum sum(a.width, a.height, 4, 4);
   const std::size_t row_bytes = static_cast<std::size_t>(a.width) * 4;
   for (int y = 0; y < a.height; ++y)
-    sum.add_row(y, &a.rgba8[y * row_bytes], &b.rgba8[y * row_bytes], 1, nullptr);
+    sum.add_row(y, &a.rgba8[y * row_bytes], &b.rgba8[y * row_bytes], 1, 255, nullptr);
   return sum.result();
 }
 
@@ -236,7 +243,7 @@ EncodedComparison compare_encoded(const std::vector<std::uint8_t>& a_bytes, cons
   EncodedComparison out;
   std::optional<HeatmapWriter> heat;
   if (heatmap) heat.emplace(sa.width, sa.height, out.heatmap_png);
-  ErrorSum sum(sa.width, sa.height, sa.nchannels);
+  ErrorSum sum(sa.width, sa.height, sa.nchannels, sb.nchannels);
   if (sa.format == OIIO::TypeDesc::UINT8 && sb.format == OIIO::TypeDesc::UINT8)
     compare_strips<std::uint8_t>(a, b, sum, heat ? &*heat : nullptr);
   else

@@ -18,7 +18,7 @@ namespace glint {
 
 struct WorstPixel {
   int x = 0, y = 0;                // top row first
-  std::array<double, 4> a{}, b{};  // RGBA in 8-bit units (alpha shown, not compared)
+  std::array<double, 4> a{}, b{};  // RGBA in 8-bit units (alpha shown, not compared; 255 where an image has none)
 };
 
 struct ImageComparison {
@@ -32,8 +32,10 @@ struct ImageComparison {
   std::optional<WorstPixel> worst;  // the first pixel (row by row) holding max_error; none when identical
 };
 
-// Decoded images (at least 3 channels compared, fewer if the image has
-// fewer). Throws glint::Error when the sizes or channel counts differ.
+// Decoded images (at least 3 channels compared, fewer if the images have
+// fewer; an RGB image and an RGBA one compare, as an opaque image is encoded
+// without alpha). Throws glint::Error when the sizes differ, or the channel
+// counts differ and one has fewer than three.
 ImageComparison compare_images(const DecodedImage& a, const DecodedImage& b);
 
 // Two 8-bit RGBA images as rendered in-process, without copying them.
@@ -55,7 +57,8 @@ ImageShape encoded_shape(const std::vector<std::uint8_t>& bytes);
 // PNGs are read as 8-bit. With heatmap, also the heat map as an 8-bit RGB
 // PNG, written as its rows are computed: each pixel's largest R, G or B
 // error through OIIO's "inferno" colour map, 0 black-purple, 16 levels and
-// more yellow, linear between. Throws glint::Error when the shapes differ.
+// more yellow, linear between. Throws glint::Error when the shapes differ
+// (as for decoded images).
 struct EncodedComparison {
   ImageComparison metrics;
   std::vector<std::uint8_t> heatmap_png;  // empty unless asked for

@@ -1,5 +1,5 @@
-// Encoding images in memory through OpenImageIO: PNG 8-bit, PNG 16-bit, EXR
-// float. Deterministic: the same pixels give the same bytes (the EXR writer's
+// Encoding images in memory: PNG 8-bit and 16-bit (renderer/png_encoder.h,
+// or OpenImageIO), EXR float (OpenImageIO); RGB when opaque. Deterministic: the same pixels give the same bytes (the EXR writer's
 // DateTime stamp is pinned).
 #pragma once
 
@@ -23,7 +23,13 @@ struct EncodeOptions {
   static constexpr int kDefaultPngCompression = 1;
 };
 
+// Encodes only the channels the image holds: RGB when every pixel is opaque
+// (stored_channels), else RGBA. The same pixels give the same bytes.
 std::vector<std::uint8_t> encode_image(const Image& image, const EncodeOptions& options = {});
+
+// 3 when every pixel's alpha is its format's largest value (255, 65535,
+// 1.0f: an opaque image, whose alpha says nothing), else 4.
+int stored_channels(const Image& image);
 
 // MIME type of the encoding: "image/png" or "image/x-exr".
 std::string_view mime_type(ImageFormat format);

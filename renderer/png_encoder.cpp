@@ -8,6 +8,7 @@
 #include <string>
 
 #include "renderer/error.h"
+#include "renderer/image_io.h"
 
 namespace glint {
 namespace {
@@ -56,18 +57,25 @@ struct CompressorDeleter {
 
 std::vector<std::uint8_t> encode_png(const Image& image, int level, PngFilter filter) {
   const bool wide = image.format == ImageFormat::png16;
-  const std::size_t bpp = wide ? 8 : 4;
+  const std::size_t channels = static_cast<std::size_t>(stored_channels(image));
+  const std::size_t bpp = channels * (wide ? 2 : 1);
   const std::size_t row_bytes = bpp * static_cast<std::size_t>(image.width);
   const std::size_t height = static_cast<std::size_t>(image.height);
-  // PNG stores 16-bit samples big-endian: the rows as PNG sees them.
+  // The rows as PNG sees them: RGB or RGBA, 16-bit samples big-endian.
   std::vector<std::uint8_t> rows(row_bytes * height);
+  const std::size_t pixels = static_cast<std::size_t>(image.width) * height;
   if (wide) {
-    for (std::size_t i = 0; i < image.rgba16.size(); ++i) {
-      rows[2 * i] = static_cast<std::uint8_t>(image.rgba16[i] >> 8);
-      rows[2 * i + 1] = static_cast<std::uint8_t>(image.rgba16[i] & 0xff);
-    }
-  } else {
+    std::uint8_t* out = rows.data();
+    for (std::size_t p = 0; p < pixels; ++p)
+      for (std::size_t c = 0; c < channels; ++c) {
+        const std::uint16_t v = image.rgba16[4 * p + c];
+        *out++ = static_cast<std::uint8_t>(v >> 8);
+        *out++ = static_cast<std::uint8_t>(v & 0xff);
+      }
+  } else if (channels == 4) {
     std::memcpy(rows.data(), image.rgba8.data(), rows.size());
+  } else {
+    for (std::size_t p = 0; p < pixels; ++p) std::memcpy(&rows[3 * p], &image.rgba8[4 * p], 3);
   }
   std::vector<std::uint8_t> filtered((row_bytes + 1) * height);
   const std::vector<std::uint8_t> zeros(row_bytes, 0);
@@ -88,7 +96,8 @@ std::vector<std::uint8_t> encode_png(const Image& image, int level, PngFilter fi
   std::vector<std::uint8_t> header;
   put_u32(header, static_cast<std::uint32_t>(image.width));
   put_u32(header, static_cast<std::uint32_t>(image.height));
-  header.insert(header.end(), {static_cast<std::uint8_t>(wide ? 16 : 8), 6 /* RGBA */, 0, 0, 0});
+  const std::uint8_t colour_type = channels == 4 ? 6 /* RGBA */ : 2 /* RGB */;
+  header.insert(header.end(), {static_cast<std::uint8_t>(wide ? 16 : 8), colour_type, 0, 0, 0});
   put_chunk(png, "IHDR", header.data(), header.size());
   put_chunk(png, "IDAT", compressed.data(), compressed_size);
   put_chunk(png, "IEND", nullptr, 0);

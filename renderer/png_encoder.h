@@ -1,4 +1,5 @@
-// A PNG writer over libdeflate, for the hot path: 8- and 16-bit RGBA, one
+// A PNG writer over libdeflate, for the hot path: 8- and 16-bit RGB (an
+// opaque image: renderer/image_io.h stored_channels) or RGBA, one
 // filter for every row, one IDAT chunk. OpenImageIO (renderer/image_io.h)
 // stays for EXR, for decoding and for comparisons; docs/PERFORMANCE.md has
 // the measurements behind the choice (OIIO's zlib writer at level 6 spent

@@ -118,14 +118,12 @@ CompareRequest validate(const Json& body, const Limits& limits) {
   return request;
 }
 
-// 422 size_mismatch or channel_mismatch where that is the one kind of
-// problem, else as a scene's problems (invalid_scene, or malformed_json).
+// 422 size_mismatch where that is the one kind of problem, else as a
+// scene's problems (invalid_scene, or malformed_json).
 ProblemDetails problem_for_request(const std::vector<Problem>& problems) {
   const std::string& code = problems.front().code;
-  if (code == "size_mismatch" || code == "channel_mismatch") {
-    ProblemDetails details = make_problem(
-        422, code, code == "size_mismatch" ? "Images differ in size" : "Images differ in channels",
-        problems.front().message);
+  if (code == "size_mismatch") {
+    ProblemDetails details = make_problem(422, code, "Images differ in size", problems.front().message);
     details.errors = problems;
     return details;
   }
@@ -194,12 +192,6 @@ class CompareRoute {
     for (const SceneImage* side : {&a, &b})
       if (!side->image) return send_problem(res, problem_for_outcome(side->outcome, service_.options.deadline_ms));
 
-    const ImageShape shape_a = encoded_shape(a.image->bytes), shape_b = encoded_shape(b.image->bytes);
-    if (shape_a.channels != shape_b.channels)
-      return send_problem(res, problem_for_request({{"/b/format", "channel_mismatch",
-                                                     "expected b with a's " + std::to_string(shape_a.channels) +
-                                                         " channels, got " + std::to_string(shape_b.channels) +
-                                                         "; use one format for both"}}));
     EncodedComparison comparison = compare_encoded(a.image->bytes, b.image->bytes, request.heatmap);
     Json response = metrics_json(comparison.metrics);
     response["a"] = {{"triangles", a.image->triangles}};

@@ -131,8 +131,7 @@ Json paths() {
           {"422", problem_response("invalid_scene: a scene breaks the contract (pointers under /a and /b) or "
                                    "a member is missing, unknown or of the wrong type, each problem worded as "
                                    "a scene's; size_mismatch: the sizes differ (pointer /b/width or "
-                                   "/b/height); channel_mismatch: the images decode to different channel "
-                                   "counts (pointer /b/format)")},
+                                   "/b/height)")},
           {"500", problem_response("an internal fault, such as a render worker crash")},
           {"503", response_ref("Unavailable")}}}}}};
   paths["/v1/presets"] = get_operation(

@@ -144,7 +144,7 @@ TEST(Compare, EncodedShapesMustAgree) {
   const ImageShape shape = encoded_shape(encode_image(a));
   EXPECT_EQ(shape.width, 50);
   EXPECT_EQ(shape.height, 70);
-  EXPECT_EQ(shape.channels, 4);
+  EXPECT_EQ(shape.channels, stored_channels(a));
 }
 
 TEST(Compare, IdenticalImagesHaveNoWorstPixelAndNoPsnr) {
@@ -158,11 +158,27 @@ TEST(Compare, IdenticalImagesHaveNoWorstPixelAndNoPsnr) {
 
 TEST(Compare, ShapesMustAgree) {
   const auto [a, b] = four_pixels();
-  EXPECT_THROW(compare_images(decoded_channels(a, 3), decoded_channels(a, 4)), Error);
+  EXPECT_THROW(compare_images(decoded_channels(a, 1), decoded_channels(a, 3)), Error);
   Image tall = a;
   tall.width = 2;
   tall.height = 2;
   EXPECT_THROW(compare_images(decoded_channels(a, 3), decoded_channels(tall, 3)), Error);
+}
+
+TEST(Compare, AnOpaqueRgbImageComparesWithAnRgbaOne) {
+  // An opaque image is encoded without alpha: RGB against RGBA compares
+  // R, G and B, and the RGB side's worst pixel shows alpha 255.
+  auto [a, b] = ramp_pair();
+  b.rgba8[3] = 254;  // b is no longer opaque: RGBA
+  ASSERT_EQ(stored_channels(a), 3);
+  ASSERT_EQ(stored_channels(b), 4);
+  const ImageComparison in_memory = compare_images(a, b);
+  const EncodedComparison encoded = compare_encoded(encode_image(a), encode_image(b), false);
+  expect_same_metrics(encoded.metrics, in_memory);
+  expect_same_metrics(compare_images(decoded_channels(a, 3), decoded_channels(b, 4)), in_memory);
+  ASSERT_TRUE(encoded.metrics.worst);
+  EXPECT_EQ(encoded.metrics.worst->a[3], 255);
+  EXPECT_EQ(encoded.metrics.worst->b[3], b.rgba8[4 * (66 * 50 + 7) + 3]);
 }
 
 }  // namespace

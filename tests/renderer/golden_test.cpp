@@ -83,8 +83,10 @@ void check_golden(const nlohmann::json& document, const fs::path& expected_path,
   ASSERT_EQ(expected.spec().width, actual.width);
   ASSERT_EQ(expected.spec().height, actual.height);
   const OIIO::ImageBuf actual_buffer = to_buffer(actual);
+  OIIO::ROI colour = actual_buffer.roi();  // R, G and B (renderer/compare.h): opaque goldens are RGB files
+  colour.chend = 3;
   const auto result = OIIO::ImageBufAlgo::compare(actual_buffer, expected, kWarnLevels / 255.0 + 1e-6,
-                                                  kWarnLevels / 255.0 + 1e-6);
+                                                  kWarnLevels / 255.0 + 1e-6, colour);
   const double pixels = double(actual.width) * actual.height;
   const double fraction_off = double(result.nfail) / pixels;
   std::printf("[ golden   ] %-28s max %.0f levels at (%d,%d), %.4f%% beyond %g, PSNR %.1f\n", name.c_str(),

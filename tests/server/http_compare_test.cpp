@@ -99,10 +99,11 @@ TEST_F(HttpCompare, OneLightsColourChangedGivesTheKnownDifference) {
   // over R, G and B (as the page's image-metrics.js and the sweep count).
   DecodedImage a = render(ambient_sphere(0.2)), b = render(ambient_sphere(0.6));
   ASSERT_EQ(a.pixels.size(), b.pixels.size());
-  ASSERT_EQ(a.channels, 4);
+  ASSERT_EQ(a.channels, 3) << "opaque: RGB";
+  ASSERT_EQ(b.channels, 3);
   double sum = 0;
   int over_1 = 0;
-  for (std::size_t p = 0; p < a.pixels.size(); p += 4) {
+  for (std::size_t p = 0; p < a.pixels.size(); p += 3) {
     double largest = 0;
     for (int c = 0; c < 3; ++c) {
       double error = std::abs(a.pixels[p + c] - b.pixels[p + c]) * 255;
@@ -114,7 +115,7 @@ TEST_F(HttpCompare, OneLightsColourChangedGivesTheKnownDifference) {
   EXPECT_NEAR(result["meanError"].get<double>(), sum / (3.0 * 48 * 40), 1e-4);
   EXPECT_EQ(result["fractionOver1"], over_1 / (48.0 * 40.0));
   int x = worst["x"], y = worst["y"];
-  EXPECT_NEAR(a.pixels[4 * (y * 48 + x)] * 255, 51, 1e-3);
+  EXPECT_NEAR(a.pixels[3 * (y * 48 + x)] * 255, 51, 1e-3);
 }
 
 TEST_F(HttpCompare, GlPhongAtHighTessellationIsCloseToTheReference) {

@@ -114,7 +114,7 @@ TEST_F(HttpRender, PngCompressionIsPartOfTheSceneAndOfItsEtag) {
   auto bytes = [](const std::string& body) { return std::vector<std::uint8_t>(body.begin(), body.end()); };
   DecodedImage one = decode_image(bytes(by_level[1].body)), nine = decode_image(bytes(by_level[9].body));
   EXPECT_EQ(one.width, 80);
-  EXPECT_EQ(one.channels, 4);
+  EXPECT_EQ(one.channels, 3) << "an opaque image is RGB";
   EXPECT_TRUE(one.pixels == nine.pixels) << "the level changed the pixels";
 }
 
