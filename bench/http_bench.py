@@ -10,6 +10,8 @@ bench/scenes/sphere-64x32-1light.json:
     invocation): overhead = HTTP median / in-process median;
   - throughput: images/s with several concurrent keep-alive clients for a
     fixed time, 1 and 2 workers, and their ratio;
+  - cache hits: GET /v1/render?preset=sphere with wrk (if installed), every
+    request a hit against every request a miss (--cache-bytes 0);
   - where a request's time goes: the medians of its Server-Timing parts, the
     worker round trip (the rest of the server's total) and HTTP + client (the
     rest of the client's time).
@@ -23,11 +25,13 @@ import http.client
 import json
 import os
 import re
+import shutil
 import statistics
 import subprocess
 import sys
 import threading
 import time
+import urllib.request
 
 from glint_process import SOURCE, Server
 
@@ -121,6 +125,38 @@ def throughput(port, size, clients, seconds):
     return sum(counts) / elapsed, sum(errors)
 
 
+def wrk(url, seconds, connections):
+    """wrk's requests/s and median latency (ms) for GET url, or None without wrk."""
+    if shutil.which("wrk") is None:
+        return None
+    output = subprocess.run(["wrk", "-t1", f"-c{connections}", f"-d{seconds:g}s", "--latency", url],
+                            capture_output=True, text=True, timeout=seconds + 60, check=True).stdout
+    rate = float(re.search(r"Requests/sec:\s+([\d.]+)", output).group(1))
+    value, unit = re.search(r"50%\s+([\d.]+)(us|ms|s)", output).groups()
+    median_ms = float(value) * {"us": 1e-3, "ms": 1, "s": 1e3}[unit]
+    if re.search(r"Non-2xx or 3xx responses", output):
+        sys.exit(f"http_bench: wrk saw errors:\n{output}")
+    return rate, median_ms
+
+
+def cache_hits(glint, seconds):
+    """GET /v1/render?preset=sphere (512², its PNG) with wrk on one
+    connection: every request a hit (the default cache, warmed) against
+    every request a miss (--cache-bytes 0), 1 worker each, in one run."""
+    rows = {}
+    for name, args in (("hit", []), ("miss", ["--cache-bytes", "0"])):
+        server = Server(glint, ["--workers", "1"] + args, "http_bench")
+        try:
+            server.wait_ready()
+            url = f"http://127.0.0.1:{server.port}/v1/render?preset=sphere"
+            with urllib.request.urlopen(url, timeout=60) as response:  # rendered, and cached where it may be
+                response.read()
+            rows[name] = wrk(url, seconds, 1)
+        finally:
+            server.stop()
+    return rows
+
+
 def in_process(bench):
     """Median render+readback+encode of the same scenes, from glint_bench."""
     # glint_bench keeps freed memory as a worker does (renderer/allocator.h),
@@ -140,8 +176,21 @@ def main():
     parser.add_argument("--seconds", type=float, default=5, help="throughput: seconds per measurement")
     parser.add_argument("--requests", type=int, default=40, help="latency: sequential requests per size")
     parser.add_argument("--clients", type=int, default=4, help="throughput: concurrent connections")
+    parser.add_argument("--cache-only", action="store_true", help="only the cache hit against miss (wrk)")
     args = parser.parse_args()
     glint = os.path.join(args.build, "server", "glint")
+    hits = cache_hits(glint, args.seconds)
+    if hits["hit"] is None:
+        print("cache hits: wrk is not installed (apt-get install -y wrk): not measured")
+    else:
+        (hit_rate, hit_ms), (miss_rate, miss_ms) = hits["hit"], hits["miss"]
+        print("\n| GET /v1/render?preset=sphere, 1 connection | requests/s | median ms |")
+        print("|---|---|---|")
+        print(f"| cache hit | {hit_rate:.0f} | {hit_ms:.3f} |")
+        print(f"| miss (--cache-bytes 0) | {miss_rate:.0f} | {miss_ms:.3f} |")
+        print(f"| hit / miss | {hit_rate / miss_rate:.1f}x | {miss_ms / hit_ms:.1f}x faster |")
+    if args.cache_only:
+        return
     bench = os.path.join(args.build, "bench", "glint_bench")
 
     results, breakdowns = {}, {}
