@@ -1,26 +1,30 @@
 #!/usr/bin/env python3
-"""End-to-end benchmark of `glint serve` on loopback (docs/PERFORMANCE.md).
+"""End-to-end benchmark of `glint serve` on loopback (docs/PERFORMANCE.md, issue 13).
 
-Starts the real server binary with --workers 1 and 2 (image cache off, so
-every request renders), and measures, for 256^2, 512^2 and 1024^2 images of
-bench/scenes/sphere-64x32-1light.json:
-  - latency: sequential POST /v1/render on one keep-alive connection, median
-    and p90, against the same scene rendered and encoded in-process
-    (glint_bench's pipeline/sphere-64x32-1light/<size>, run in this same
-    invocation): overhead = HTTP median / in-process median;
-  - throughput: images/s with several concurrent keep-alive clients for a
-    fixed time, 1 and 2 workers, and their ratio;
-  - cache hits: GET /v1/render?preset=sphere with wrk (if installed), every
-    request a hit against every request a miss (--cache-bytes 0);
-  - where a request's time goes: the medians of its Server-Timing parts, the
-    worker round trip (the rest of the server's total) and HTTP + client (the
-    rest of the client's time).
+Three scenes (the sphere of bench/scenes/sphere-64x32-1light.json, the torus
+under 8 lights in phong of bench/scenes/torus-8lights-phong.json, and the
+teddy-bear preset) at 256^2, 512^2 and 1024^2. Two servers run at once, one
+with --workers 1 and one with --workers 2 (image cache off, so every request
+renders), and for each scene and size, interleaved in one run:
+  1. the in-process anchor: glint_bench's pipeline/<scene>/<size> (the same
+     scene rendered, read back and encoded in one process, no HTTP), median;
+  2. latency: sequential POST /v1/render on one keep-alive connection to the
+     1-worker server, median and p90, and the medians of its Server-Timing
+     parts;
+  3. throughput: images/s with several concurrent keep-alive clients for a
+     fixed time, against each server;
+  4. the anchor again (the mean of 1 and 4 is the anchor), and the anchor's
+     images/s with two glint_bench processes at once (the same concurrency as
+     two workers).
+Then cache hits: GET /v1/render?preset=sphere with wrk (if installed), every
+request a hit against every request a miss (--cache-bytes 0).
 
 Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 
-  python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40]
+  python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40] [--cache-only]
 """
 import argparse
+import functools
 import http.client
 import json
 import os
@@ -35,25 +39,37 @@ import urllib.request
 
 from glint_process import SOURCE, Server
 
-SCENE_FILE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
 SIZES = (256, 512, 1024)
-
+SCENES = ("sphere-64x32-1light", "torus-8lights-phong", "teddy-bear")
 
 _serial = iter(range(1, 1 << 62))
 _serial_lock = threading.Lock()
 
 
-def scene_body(size):
+@functools.lru_cache(maxsize=None)
+def scene_json(glint, name):
+    """A bench/scenes file, or a preset as `glint render --print-scene` gives it."""
+    path = os.path.join(SOURCE, "bench", "scenes", name + ".json")
+    if os.path.exists(path):
+        with open(path) as f:
+            return f.read()
+    return subprocess.run([glint, "render", "--preset", name, "--print-scene"], capture_output=True, text=True,
+                          timeout=30, check=True).stdout
+
+
+def scene_body(glint, name, size):
     """The scene at this size, made unique per call by a background red far
     below one 8-bit level (the same pixels): so neither the image cache nor
     single-flight (identical concurrent requests share one render) answers
     for the renderer."""
-    with open(SCENE_FILE) as f:
-        scene = json.load(f)
+    scene = json.loads(scene_json(glint, name))
     scene["width"] = scene["height"] = size
+    background = scene.get("background", [0, 0, 0, 1])
+    if not isinstance(background, list):
+        background = [background] * 3 + [1]
     with _serial_lock:
         n = next(_serial)
-    scene["background"] = [n * 1e-12, 0, 0, 1]
+    scene["background"] = [background[0] + n * 1e-12] + background[1:]
     return json.dumps(scene).encode()
 
 
@@ -67,31 +83,15 @@ def post(connection, body, timings=None):
     return response.status, data
 
 
-def wait_ready(port, body):
-    """Until a render succeeds (the workers are up), at most 60 s."""
-    deadline = time.monotonic() + 60
-    while time.monotonic() < deadline:
-        try:
-            connection = http.client.HTTPConnection("127.0.0.1", port, timeout=30)
-            status, _ = post(connection, body)
-            connection.close()
-            if status == 200:
-                return
-        except OSError:
-            pass
-        time.sleep(0.2)
-    sys.exit("http_bench: the server never answered 200")
-
-
-def latency(port, size, requests):
+def latency(port, body, requests):
     connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
     for _ in range(3):  # every worker's programs, meshes and framebuffer made
-        post(connection, scene_body(size))
+        post(connection, body())
     times, timings = [], {}
     for _ in range(requests):
-        body = scene_body(size)
+        data = body()
         start = time.perf_counter()
-        status, _ = post(connection, body, timings)
+        status, _ = post(connection, data, timings)
         times.append((time.perf_counter() - start) * 1000)
         if status != 200:
             sys.exit(f"http_bench: status {status}")
@@ -101,14 +101,14 @@ def latency(port, size, requests):
     return statistics.median(times), times[int(0.9 * (len(times) - 1))], breakdown
 
 
-def throughput(port, size, clients, seconds):
+def throughput(port, body, clients, seconds):
     counts, errors = [0] * clients, [0] * clients
     stop_at = time.monotonic() + seconds
 
     def client(i):
         connection = http.client.HTTPConnection("127.0.0.1", port, timeout=60)
         while time.monotonic() < stop_at:
-            status, _ = post(connection, scene_body(size))
+            status, _ = post(connection, body())
             if status == 200:
                 counts[i] += 1
             else:
@@ -157,17 +157,22 @@ def cache_hits(glint, seconds):
     return rows
 
 
-def in_process(bench):
-    """Median render+readback+encode of the same scenes, from glint_bench."""
+def in_process(bench, scene, size, processes=1):
+    """glint_bench's median render+readback+encode (ms) of pipeline/<scene>/<size>,
+    and the images/s of `processes` such runs at once."""
     # glint_bench keeps freed memory as a worker does (renderer/allocator.h),
     # so the baseline pays no page faults the worker avoids.
-    output = subprocess.run(
-        [bench, "--benchmark_filter=^pipeline/sphere-64x32-1light/", "--benchmark_format=json",
-         "--benchmark_min_time=1"], capture_output=True, text=True, timeout=300, check=True).stdout
-    results = {}
-    for b in json.loads(output)["benchmarks"]:
-        results[int(b["name"].split("/")[2])] = b["total_ms"]
-    return results
+    command = [bench, f"--benchmark_filter=^pipeline/{scene}/{size}/", "--benchmark_format=json",
+               "--benchmark_min_time=0.5"]
+    runs = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+            for _ in range(processes)]
+    medians = []
+    for run in runs:
+        output, _ = run.communicate(timeout=300)
+        if run.returncode != 0:
+            sys.exit(f"http_bench: {' '.join(command)} failed")
+        medians.append(json.loads(output)["benchmarks"][0]["total_ms"])
+    return medians[0], sum(1000 / ms for ms in medians)
 
 
 def main():
@@ -193,43 +198,53 @@ def main():
         return
     bench = os.path.join(args.build, "bench", "glint_bench")
 
-    results, breakdowns = {}, {}
-    for workers in (1, 2):
-        server = Server(glint, ["--workers", str(workers), "--cache-bytes", "0", "--queue", "256"], "http_bench")
-        try:
-            wait_ready(server.port, scene_body(256))
+    servers = {}
+    try:
+        for workers in (1, 2):
+            servers[workers] = Server(glint, ["--workers", str(workers), "--cache-bytes", "0", "--queue", "256"],
+                                      "http_bench")
+            servers[workers].wait_ready()
+        rows = []
+        for name in SCENES:
             for size in SIZES:
-                med, p90, breakdown = latency(server.port, size, args.requests)
-                rate, errors = throughput(server.port, size, args.clients, args.seconds)
-                results[(workers, size)] = (med, p90, rate, errors)
-                if workers == 1:
-                    breakdowns[size] = (med, breakdown)
-                print(f"workers={workers} {size}^2: latency median {med:.2f} ms p90 {p90:.2f} ms, "
-                      f"{rate:.1f} images/s ({errors} errors)", flush=True)
-        finally:
+                body = functools.partial(scene_body, glint, name, size)
+                before, anchor_rate1 = in_process(bench, name, size)
+                med, p90, breakdown = latency(servers[1].port, body, args.requests)
+                rate1, errors1 = throughput(servers[1].port, body, args.clients, args.seconds)
+                rate2, errors2 = throughput(servers[2].port, body, args.clients, args.seconds)
+                after, anchor_rate2 = in_process(bench, name, size, processes=2)
+                anchor = (before + after) / 2
+                rows.append((name, size, anchor, med, p90, breakdown, rate1, rate2, anchor_rate1, anchor_rate2))
+                print(f"{name} {size}^2: anchor {before:.2f}/{after:.2f} ms, HTTP median {med:.2f} ms "
+                      f"({med / anchor:.2f}x), {rate1:.1f} / {rate2:.1f} images/s with 1 / 2 workers "
+                      f"({errors1 + errors2} errors)", file=sys.stderr, flush=True)
+    finally:
+        for server in servers.values():
             server.stop()
-    local = in_process(bench)
 
-    print("\n| size | in-process render+encode ms | HTTP latency ms (1 worker) | overhead | "
-          "images/s, 1 worker | images/s, 2 workers | 2w / 1w |")
-    print("|---|---|---|---|---|---|---|")
-    for size in SIZES:
-        med1, _, rate1, _ = results[(1, size)]
-        _, _, rate2, _ = results[(2, size)]
-        print(f"| {size}² | {local[size]:.2f} | {med1:.2f} | {med1 / local[size]:.2f} | "
-              f"{rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} |")
+    print("\n| scene | size | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |")
+    print("|---|---|---|---|---|---|")
+    for name, size, anchor, med, p90, *_ in rows:
+        print(f"| {name} | {size}² | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} |")
+
+    print("\n| scene | size | images/s 1 worker | 2 workers | 2w / 1w | anchor 1 process | anchor 2 processes |"
+          " 1w / anchor | 2w / anchor 2 |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, size, _, _, _, _, rate1, rate2, a1, a2 in rows:
+        print(f"| {name} | {size}² | {rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} | {a1:.1f} | {a2:.1f} | "
+              f"{rate1 / a1:.2f} | {rate2 / a2:.2f} |")
 
     # Where a request's time goes (1 worker, medians of each Server-Timing
     # part; the rest of the server's total is the worker round trip: the job
     # and the PNG through the socketpair, and the wake-ups; the rest of the
     # client's time is HTTP on loopback and this client).
-    print("\n| size | parse | queue | render + readback + encode | worker round trip | HTTP + client | client total |")
-    print("|---|---|---|---|---|---|---|")
-    for size in SIZES:
-        wall, t = breakdowns[size]
+    print("\n| scene | size | parse | queue | render + readback + encode | worker round trip | HTTP + client |"
+          " client total |")
+    print("|---|---|---|---|---|---|---|---|")
+    for name, size, _, wall, _, t, *_ in rows:
         work = t["render"] + t["readback"] + t["encode"]
         trip = t["total"] - t["parse"] - t["queue"] - work
-        print(f"| {size}² | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
+        print(f"| {name} | {size}² | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
               f"{wall - t['total']:.3f} | {wall:.3f} |")
 
 

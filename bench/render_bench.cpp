@@ -156,15 +156,18 @@ void register_all(Renderers& r) {
   for (ShadeModel shade : {ShadeModel::flat, ShadeModel::smooth})
     for (const NamedScene& s : canonical_scenes(shade)) register_legacy(r, s, shade_name(shade));
   for (const NamedScene& s : preset_scenes()) register_legacy(r, s, "as-is");
-  // The sphere from the JSON file bench/http_bench.py sends, so that the
-  // HTTP overhead ratio compares the very same request.
-  for (int size : {256, 512, 1024}) {
-    NamedScene sphere = json_scene(GLINT_SOURCE_DIR "/bench/scenes/sphere-64x32-1light.json");
-    sphere.scene.width = sphere.scene.height = size;
-    register_pipeline(r, sphere, size);
-    for (const NamedScene& s : canonical_scenes(ShadeModel::smooth, size, size))
-      if (s.name == "torus-8lights") register_pipeline(r, s, size);
-  }
+  // The scenes bench/http_bench.py sends, from the same files, so that the
+  // HTTP overhead ratio compares the very same requests: the sphere, the
+  // torus under 8 lights in phong, and the teddy-bear preset.
+  std::vector<NamedScene> http_scenes = {json_scene(GLINT_SOURCE_DIR "/bench/scenes/sphere-64x32-1light.json"),
+                                         json_scene(GLINT_SOURCE_DIR "/bench/scenes/torus-8lights-phong.json")};
+  for (NamedScene& s : preset_scenes())
+    if (s.name == "preset/teddy-bear") http_scenes.push_back({"teddy-bear", s.scene});
+  for (int size : {256, 512, 1024})
+    for (NamedScene s : http_scenes) {
+      s.scene.width = s.scene.height = size;
+      register_pipeline(r, s, size);
+    }
 }
 
 }  // namespace
