@@ -76,22 +76,43 @@ stage_release() {
 }
 
 # ASan + UBSan (clang, the asan preset) in CI, on a bounded share: every
-# parser and validator test (api_tests) and the scene fuzzer's committed
-# corpus replayed, then fuzzed for GLINT_FUZZ_SECONDS. The server and the
-# renderer's edges under ASan (server_tests, renderer_edge_tests, fuzz_http)
-# build with the same preset (`./setup.sh stage asan-full`): they need the
-# whole tree built a second time, more than CI's budget on 2 cores.
+# parser and validator test (api_tests), the fuzzers' committed corpora
+# replayed (the scene parser, and the HTTP request path through
+# HttpServer::serve_buffer), and the server, its render workers and the CLI
+# built with ASan + UBSan and driven by the dev build's HTTP-layer and CLI
+# tests (GLINT_TEST_BINARY): every report of any process they start lands in
+# a log folder, which must stay empty. Leaks are checked everywhere (Mesa's
+# own allocations are suppressed by cmake/lsan.supp). The renderer's edge
+# tests and the rest of server_tests under ASan: `./setup.sh stage asan-full`.
 ASAN_ENV=(
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1
   LSAN_OPTIONS=suppressions=$PWD/cmake/lsan.supp:print_suppressions=0
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 )
+ASAN_SERVER_SUITES='Http*:Cli*:Readme*:ServeOptions*:Protocol*'
+# server_tests from the dev build against build-asan's glint; reports of its
+# children go to a log folder, which must stay empty.
+asan_server_tests() {
+  local filter=$1 logs rc=0
+  logs=$(mktemp -d /tmp/glint-asan-logs.XXXXXX)
+  env "${ASAN_ENV[@]/%/:log_path=$logs/report}" GLINT_TEST_BINARY="$PWD/build-asan/server/glint" \
+    build/tests/server_tests --gtest_brief=1 --gtest_filter="$filter" || rc=1
+  if compgen -G "$logs/report*" >/dev/null; then
+    echo "asan: sanitizer reports from the server, its workers or the CLI:"
+    cat "$logs"/report*
+    rc=1
+  fi
+  rm -rf "$logs"
+  return "$rc"
+}
 stage_asan() {
   cmake --preset asan >/dev/null
-  cmake --build build-asan -j"$(nproc)" --target api_tests fuzz_scene
+  cmake --build build-asan -j"$(nproc)" --target api_tests fuzz_scene fuzz_http glint
   local rc=0
   env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
-  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_scene' || rc=1
+  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
+  [[ -x build/tests/server_tests ]] || { echo "asan: needs the dev build's build/tests/server_tests"; return 1; }
+  asan_server_tests "$ASAN_SERVER_SUITES" || rc=1
   return "$rc"
 }
 stage_asan-full() {
@@ -100,6 +121,7 @@ stage_asan-full() {
   local rc=0
   env "${ASAN_ENV[@]}" build-asan/tests/server_tests --gtest_brief=1 || rc=1
   env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
+  [[ -x build/tests/server_tests ]] && { asan_server_tests '*' || rc=1; }
   env "${ASAN_ENV[@]}" build-asan/renderer_edge_tests --gtest_brief=1 || rc=1
   env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
   return "$rc"
@@ -143,7 +165,7 @@ case "${1:-}" in
     GLINT_BIN="$PWD/build/server/glint" tests/deploy/scale_out_test.sh || status=1
     run_stage release 240 || status=1
     run_stage asan 600 || status=1
-    export GLINT_FUZZ_SECONDS=${GLINT_FUZZ_SECONDS:-45}
+    export GLINT_FUZZ_SECONDS=${GLINT_FUZZ_SECONDS:-45} GLINT_FUZZ_TARGETS=${GLINT_FUZZ_TARGETS:-"scene http"}
     run_stage fuzz 150 || status=1
     exit $status
     ;;

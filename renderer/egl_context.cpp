@@ -2,6 +2,8 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
+#include <dlfcn.h>
+#include <link.h>
 
 #include <cstdlib>
 #include <cstring>
@@ -93,6 +95,35 @@ EglPlatform platform_from_environment(EglPlatform fallback) {
   throw Error("GLINT_EGL_PLATFORM: expected surfaceless, device or auto, got " + std::string(v));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define GLINT_LEAK_CHECKED 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLINT_LEAK_CHECKED 1
+#endif
+#endif
+
+namespace {
+
+// Under LeakSanitizer only: the EGL loaders unload Mesa's driver when the
+// last display is terminated, before the leak check at exit, whose reports
+// of what the driver kept then name no module and match no suppression
+// (cmake/lsan.supp names Mesa's libraries). So every library loaded once a
+// display is up stays loaded until exit.
+void keep_drivers_loaded() {
+#ifdef GLINT_LEAK_CHECKED
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void*) {
+        if (info->dlpi_name != nullptr && info->dlpi_name[0] != '\0')
+          dlopen(info->dlpi_name, RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);  // a reference never dropped
+        return 0;
+      },
+      nullptr);
+#endif
+}
+
+}  // namespace
+
 EglContext::EglContext(EglPlatform platform, GlProfile profile) {
   auto get_display = egl_proc<PFNEGLGETPLATFORMDISPLAYEXTPROC>("eglGetPlatformDisplayEXT");
   EGLDisplay display = EGL_NO_DISPLAY;
@@ -111,6 +142,7 @@ EglContext::EglContext(EglPlatform platform, GlProfile profile) {
   }
   if (display == EGL_NO_DISPLAY) throw Error(egl_error_text("eglGetPlatformDisplayEXT"));
   if (!initialize_display(display)) throw Error(egl_error_text("eglInitialize"));
+  keep_drivers_loaded();
   // From here a throw releases what was made: the constructor never
   // finishes, so the destructor would not.
   struct Partial {

@@ -6,6 +6,7 @@
 #include <sys/types.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <map>
 #include <optional>
 #include <string>
@@ -16,7 +17,12 @@
 
 namespace glint::test {
 
-inline const std::string kGlintBinary = GLINT_BINARY_DIR "/server/glint";
+// This build's glint, or the one GLINT_TEST_BINARY names: CI's asan stage
+// runs these tests against the ASan + UBSan build of the server and workers.
+inline const std::string kGlintBinary = [] {
+  const char* other = std::getenv("GLINT_TEST_BINARY");
+  return std::string(other != nullptr && *other != '\0' ? other : GLINT_BINARY_DIR "/server/glint");
+}();
 
 class ServerProcess {
  public:
