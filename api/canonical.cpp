@@ -150,7 +150,7 @@ class ObjectText {
   template <class T>
   void fields(std::span<const Field<T>> fields, const T& object) {
     for (const Field<T>& field : fields) {
-      if (field.spec.custom) continue;
+      if (field.spec.custom || parsing::omitted_from_canonical(field, object)) continue;
       std::visit(
           [&](auto pointer) {
             if constexpr (std::is_same_v<decltype(pointer), std::monostate>)

@@ -8,6 +8,7 @@
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -114,6 +115,12 @@ bool read_numbers(Context& ctx, const std::string& pointer, const J& value, std:
 
 void report_unknown_field(Context& ctx, const std::string& pointer, std::string_view key,
                           const std::vector<std::string_view>& allowed);
+// "\"a\", \"b\"": each name quoted (json_quoted), comma-separated.
+std::string join_quoted(std::span<const std::string_view> names);
+// " (did you mean \"width\"?)" when text is a near miss (a small
+// case-insensitive edit distance) of one of names, the nearest, else "": for
+// field names, enum values and material names alike.
+std::string did_you_mean(std::string_view text, std::span<const std::string_view> names);
 
 template <class T>
 const Field<T>* find_field(std::span<const Field<T>> fields, std::string_view key) {
@@ -224,12 +231,29 @@ nlohmann::json member_json(const Field<T>& field, const T& object) {
       field.member);
 }
 
-// Every non-custom field of object, by name.
+// Whether the canonical form leaves the field out: its spec says so
+// (FieldSpec::canonical_omits_default) and the object holds T{}'s value.
+template <class T>
+bool omitted_from_canonical(const Field<T>& field, const T& object) {
+  if (!field.spec.canonical_omits_default) return false;
+  static const T defaults{};
+  return std::visit(
+      [&](auto member) {
+        if constexpr (std::is_same_v<decltype(member), std::monostate>)
+          return false;
+        else
+          return object.*member == defaults.*member;
+      },
+      field.member);
+}
+
+// Every non-custom field of object, by name (less those the canonical form omits).
 template <class T>
 nlohmann::json fields_json(std::span<const Field<T>> fields, const T& object) {
   nlohmann::json out = nlohmann::json::object();
   for (const Field<T>& field : fields)
-    if (!field.spec.custom) out[std::string(field.spec.name)] = member_json(field, object);
+    if (!field.spec.custom && !omitted_from_canonical(field, object))
+      out[std::string(field.spec.name)] = member_json(field, object);
   return out;
 }
 

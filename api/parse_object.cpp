@@ -3,7 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <ranges>
 
+#include "api/classic_materials.h"
 #include "api/detail.h"
 #include "api/parse_internal.h"
 
@@ -14,26 +16,39 @@ namespace {
 constexpr std::size_t kMaxNamesListed = 8;
 
 // "\"brass\", \"steel\"", or past kMaxNamesListed "one of 20000 names:
-// \"a\", \"b\", ..., \"h\", ..." (in name order): bounded whatever the count.
-std::string names_text(const std::map<std::string, Material>& materials) {
-  if (materials.empty()) return "none defined";
-  std::string text = materials.size() > kMaxNamesListed
-                         ? "one of " + std::to_string(materials.size()) + " names: "
-                         : std::string();
+// \"a\", \"b\", ..., \"h\", ..." (in the range's order): bounded whatever the count.
+template <class Names>
+std::string names_text(const Names& names, std::size_t count) {
+  if (count == 0) return "none defined";
+  std::string text = count > kMaxNamesListed ? "one of " + std::to_string(count) + " names: " : std::string();
   std::size_t listed = 0;
-  for (const auto& [name, material] : materials) {
+  for (const auto& name : names) {
     if (listed == kMaxNamesListed) return text + ", ...";
     text += (listed++ == 0 ? "" : ", ") + json_quoted(name);
   }
   return text;
 }
 
-std::string shape_names() {
-  std::string text;
-  for (std::string_view name : enum_names<ShapeKind>())
-    text += (text.empty() ? "" : ", ") + json_quoted(name);
-  return text;
+// The classic table's names, all of them: a fixed list, bounded.
+std::vector<std::string_view> classic_names() {
+  std::vector<std::string_view> names;
+  for (const ClassicMaterial& entry : classic_materials()) names.push_back(entry.name);
+  return names;
 }
+
+// A near miss among the names that could be meant: the scene's own while
+// they are few (each comparison costs the name's length squared), and the
+// classic table's.
+std::string material_suggestion(std::string_view name,
+                                const std::map<std::string, Material>& materials) {
+  std::vector<std::string_view> names;
+  if (materials.size() <= kMaxNamesListed)
+    for (const auto& entry : materials) names.push_back(entry.first);
+  for (std::string_view classic : classic_names()) names.push_back(classic);
+  return did_you_mean(name, names);
+}
+
+std::string shape_names() { return join_quoted(enum_names<ShapeKind>()); }
 
 // A material's color shorthand sets ambient and diffuse (GL_AMBIENT_AND_DIFFUSE);
 // an explicit ambient or diffuse in the same material wins, as for lights.
@@ -58,15 +73,21 @@ Material read_material_ref(Context& ctx, const std::string& pointer, const J& va
     return {};
   }
   const std::string& name = value.template get_ref<const std::string&>();
+  // The scene's own names win over the classic table's.
   const auto found = defaults.materials->find(name);
   if (found != defaults.materials->end()) return found->second;
+  if (const std::optional<Material> classic = classic_material(name)) return *classic;
   if (ctx.full()) {  // counted, not listed
     ctx.report(pointer, "unknown_material", {});
     return {};
   }
+  const std::vector<std::string_view> classic = classic_names();
   ctx.report(pointer, "unknown_material",
-             "expected the name of a material in /materials (" + names_text(*defaults.materials) +
-                 "), got " + json_quoted(name));
+             "expected the name of a material in /materials (" +
+                 names_text(std::views::keys(*defaults.materials), defaults.materials->size()) +
+                 ") or of a classic material (" + names_text(classic, classic.size()) +
+                 "; docs/SCENE.md lists them), got " + json_quoted(name) +
+                 material_suggestion(name, *defaults.materials));
   return {};
 }
 

@@ -19,6 +19,7 @@ constexpr std::string_view kLightSpaceNames[] = {"world", "eye"};
 constexpr std::string_view kRendererNames[] = {"gl", "reference"};
 constexpr std::string_view kDetailNames[] = {"fixed", "auto"};
 constexpr std::string_view kObjectDetailNames[] = {"scene", "fixed", "auto"};
+constexpr std::string_view kFrontFaceNames[] = {"ccw", "cw"};
 constexpr std::string_view kShapeKindNames[] = {
     "sphere", "cube",        "cone",       "cylinder",     "torus",       "disk", "square",
     "teapot", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"};
@@ -77,6 +78,12 @@ constexpr Field<Scene> kSceneFields[] = {
       .description = "flat, smooth (Gouraud) or phong (per fragment); objects may override",
       .enum_values = kShadeModelNames},
      &Scene::shade_model},
+    {{.name = "lighting", .type = T::boolean, .gl_name = "glEnable(GL_LIGHTING)",
+      .description = "false: no lighting; each object is drawn in one colour, its front "
+                     "material's diffuse (RGBA, clamped), on both sides; lights and materials "
+                     "are still validated",
+      .canonical_omits_default = true},
+     &Scene::lighting},
     {{.name = "camera", .type = T::object, .description = "the viewing and projection transforms",
       .custom = true}},
     {{.name = "lightModel", .type = T::object, .gl_name = "glLightModel",
@@ -234,6 +241,12 @@ constexpr Field<Object> kObjectFields[] = {
                      "subdivisions) are chosen for maxPixelError and may not be given",
       .enum_values = kObjectDetailNames},
      &Object::detail},
+    {{.name = "frontFace", .type = T::string, .gl_name = "glFrontFace",
+      .description = "which window-space winding is a front face: ccw (GL's default) or cw "
+                     "(GLUT's teapot is wound cw: with twoSide, cw lights its outside with the "
+                     "material)",
+      .enum_values = kFrontFaceNames, .canonical_omits_default = true},
+     &Object::front_face},
 };
 
 // Shape parameters. Minimums give a real surface: GLUT and GLU accept fewer
@@ -347,6 +360,8 @@ template <>
 std::span<const std::string_view> enum_names<ObjectDetail>() { return kObjectDetailNames; }
 template <>
 std::span<const std::string_view> enum_names<ShapeKind>() { return kShapeKindNames; }
+template <>
+std::span<const std::string_view> enum_names<FrontFace>() { return kFrontFaceNames; }
 
 std::span<const Field<Scene>> scene_fields() { return kSceneFields; }
 std::span<const Field<Camera>> camera_fields() { return kCameraFields; }

@@ -79,12 +79,6 @@ bool in_range(const FieldSpec& spec, const Limits& limits, double x) {
   return (above_min && below_max) || (spec.or_180 && x == 180);
 }
 
-std::string join_quoted(const std::vector<std::string_view>& names) {
-  std::string text;
-  for (std::string_view name : names) text += (text.empty() ? "" : ", ") + json_quoted(name);
-  return text;
-}
-
 // Optimal string alignment distance, case-insensitive: an adjacent
 // transposition ("widht") counts as one edit.
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -317,17 +311,30 @@ bool expect_array(Context& ctx, const std::string& pointer, const J& value) {
   return false;
 }
 
+std::string join_quoted(std::span<const std::string_view> names) {
+  std::string text;
+  for (std::string_view name : names) text += (text.empty() ? "" : ", ") + json_quoted(name);
+  return text;
+}
+
 void report_unknown_field(Context& ctx, const std::string& pointer, std::string_view key,
                           const std::vector<std::string_view>& allowed) {
   if (ctx.full()) return ctx.report(pointer, "unknown_field", {});  // counted, not listed
-  std::string message = "expected one of " + join_quoted(allowed) + ", got " + json_quoted(key);
-  for (std::string_view name : allowed)
-    if (key.size() < 2 * name.size() + 2 &&
-        edit_distance(key, name) <= std::max<std::size_t>(1, name.size() / 4)) {
-      message += " (did you mean " + json_quoted(name) + "?)";
-      break;
-    }
-  ctx.report(pointer, "unknown_field", message);
+  ctx.report(pointer, "unknown_field",
+             "expected one of " + join_quoted(allowed) + ", got " + json_quoted(key) +
+                 did_you_mean(key, allowed));
+}
+
+std::string did_you_mean(std::string_view text, std::span<const std::string_view> names) {
+  std::string_view best;
+  std::size_t best_distance = 0;
+  for (std::string_view name : names) {
+    if (text.size() >= 2 * name.size() + 2) continue;  // bounds the edit distance's cost
+    const std::size_t distance = edit_distance(text, name);
+    if (distance <= std::max<std::size_t>(1, name.size() / 4) && (best.empty() || distance < best_distance))
+      best = name, best_distance = distance;  // the nearest; the first of equals
+  }
+  return best.empty() ? std::string() : " (did you mean " + json_quoted(best) + "?)";
 }
 
 template <class J>
@@ -462,8 +469,8 @@ bool read_enum(Context& ctx, const std::string& pointer, const FieldSpec& spec, 
     return true;
   }
   ctx.report(pointer, "invalid_value",
-             "expected one of " + join_quoted({spec.enum_values.begin(), spec.enum_values.end()}) +
-                 ", got " + json_quoted(text));
+             "expected one of " + join_quoted(spec.enum_values) +
+                 ", got " + json_quoted(text) + did_you_mean(text, spec.enum_values));
   return false;
 }
 

@@ -30,6 +30,8 @@ enum class RendererKind { gl, reference };  // glint: "reference" is the exact C
 // (automatic, api/detail.h). An object's `scene` takes the scene's.
 enum class Detail { fixed, automatic };
 enum class ObjectDetail { scene, fixed, automatic };
+// glFrontFace: which window-space winding is a front face.
+enum class FrontFace { ccw, cw };
 
 struct Camera {
   glm::dvec3 eye{0, 0, 5};
@@ -135,6 +137,7 @@ struct Object {
   Material back_material;  // used for back faces when lightModel.twoSide
   ShadeModel shade_model = ShadeModel::smooth;  // the scene's unless overridden
   ObjectDetail detail = ObjectDetail::scene;     // glint
+  FrontFace front_face = FrontFace::ccw;         // glFrontFace, set before the object is drawn
 
   friend bool operator==(const Object&, const Object&) = default;
 };
@@ -150,6 +153,9 @@ struct Scene {
   double max_pixel_error = 0.5;   // glint: what detail "auto" keeps the geometric error under
   double max_shading_error = 1;   // glint: what it keeps a square's per-vertex lighting error under (mean, 8-bit levels)
   ShadeModel shade_model = ShadeModel::smooth;
+  // glEnable(GL_LIGHTING). Disabled: each object in one colour, its front
+  // material's diffuse (docs/SCENE.md, "Lighting off").
+  bool lighting = true;
   Camera camera;
   LightModel light_model;
   std::vector<Light> lights{default_light(0)};

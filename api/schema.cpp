@@ -8,6 +8,7 @@
 #include <cmath>
 #include <functional>
 
+#include "api/classic_materials.h"
 #include "api/parse_internal.h"
 
 namespace glint {
@@ -99,8 +100,28 @@ json object_schema(std::span<const Field<T>> fields, const T& defaults, const Li
 json color_only(const FieldSpec&) { return ref("color"); }
 
 json material_ref() {
-  return {
-      {"oneOf", {ref("material"), {{"type", "string"}, {"description", "a name in /materials"}}}}};
+  return {{"oneOf",
+           {ref("material"),
+            {{"type", "string"},
+             {"description",
+              "a name in /materials, or else of a classic material (#/$defs/classicMaterial)"}}}}};
+}
+
+// The classic table (api/classic_materials.h): its names as an enum, their
+// values under x-materials, for clients (the page's picker) to show.
+json classic_material_schema() {
+  json names = json::array(), values = json::object();
+  for (const ClassicMaterial& entry : classic_materials()) {
+    names.push_back(entry.name);
+    values[std::string(entry.name)] = parsing::fields_json(material_fields(), entry.material);
+  }
+  return {{"type", "string"},
+          {"enum", names},
+          {"description",
+           "a classic OpenGL material by name, usable where /materials does not define it "
+           "(SGI's teapots.c, and the SIGGRAPH '99 advanced OpenGL notes' table 7; "
+           "docs/SCENE.md)"},
+          {"x-materials", values}};
 }
 
 json step_schema() {
@@ -170,6 +191,7 @@ json definitions(const Limits& limits) {
   defs["light0"] = object_schema<Light>(light_fields(), default_light(0), limits, color_only);
   defs["light"] = object_schema<Light>(light_fields(), default_light(1), limits, color_only);
   defs["material"] = object_schema<Material>(material_fields(), Material{}, limits, color_only);
+  defs["classicMaterial"] = classic_material_schema();
   defs["object"] = objects_schema(limits);
   defs["transformStep"] = step_schema();
   return defs;

@@ -56,6 +56,11 @@ struct FieldSpec {
   bool power_of_two = false;            // samples: 1, 2, 4, 8, ...
   std::span<const std::string_view> enum_values = {};
   bool custom = false;  // parsed and written by hand: nested values and shorthands
+  // The canonical form writes the field only where it differs from the
+  // default: fields added after version 1 was published, so that the
+  // canonical text (and ETag) of every scene that does not use them is
+  // what it was before they existed.
+  bool canonical_omits_default = false;
 };
 
 // Which member of T a field fills; monostate for custom fields.
@@ -65,7 +70,7 @@ using Member =
                  std::array<int, 2> T::*, std::vector<double> T::*, std::vector<std::uint32_t> T::*,
                  ShadeModel T::*, Projection T::*, ColorControl T::*, SpecularTerm T::*,
                  ImageFormat T::*, LightSpace T::*, RendererKind T::*, Detail T::*,
-                 ObjectDetail T::*>;
+                 ObjectDetail T::*, FrontFace T::*>;
 
 template <class T>
 struct Field {

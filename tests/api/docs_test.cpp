@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "api/classic_materials.h"
 #include "api/schema.h"
 #include "tests/api/api_test_helpers.h"
 
@@ -179,6 +180,24 @@ std::string steps_table() {
   return out.str();
 }
 
+std::string rgb_text(const Color& c) {
+  return number(c.r) + ", " + number(c.g) + ", " + number(c.b);
+}
+
+// api/classic_materials.cpp's table: alpha 1 and emission black throughout.
+std::string classic_materials_table() {
+  std::ostringstream out;
+  out << "| name | ambient | diffuse | specular | shininess | source |\n"
+         "|---|---|---|---|---|---|\n";
+  for (const ClassicMaterial& entry : classic_materials()) {
+    const Material& m = entry.material;
+    out << "| " << code(std::string(entry.name)) << " | " << rgb_text(m.ambient) << " | "
+        << rgb_text(m.diffuse) << " | " << rgb_text(m.specular) << " | " << number(m.shininess)
+        << " | " << entry.source << " |\n";
+  }
+  return out.str();
+}
+
 // Every generated block of SCENE.md, by name, as the tables give it now.
 std::map<std::string, std::string> generated_blocks() {
   const json table = parameter_table();
@@ -193,6 +212,7 @@ std::map<std::string, std::string> generated_blocks() {
                              [](std::ostringstream& out) { nested_rows(out, object_fields()); })},
       {"shapes", shapes_table(table)},
       {"transform", steps_table()},
+      {"classicMaterials", classic_materials_table()},
   };
 }
 

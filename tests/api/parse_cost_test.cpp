@@ -104,7 +104,8 @@ TEST(ParseCost, ManyUnknownKeysGiveTheCapOfShortProblems) {
   EXPECT_LE(problem_bytes(result.problems), 101u * 1024);
 }
 
-// Not every name: a count and the first few (in name order).
+// Not every name: a count and the first few (in name order), and as many of
+// the classic table's (api/classic_materials.h), whatever the scene's count.
 TEST(ParseCost, UnknownMaterialListsABoundedFewNames) {
   const ParseResult result = parse_scene_text(adversarial::issue_20000_materials());
   ASSERT_FALSE(result.ok());
@@ -112,12 +113,15 @@ TEST(ParseCost, UnknownMaterialListsABoundedFewNames) {
   EXPECT_EQ(first.code, "unknown_material");
   EXPECT_NE(first.message.find("one of 20000 names: \"m0\", \"m1\", \"m10\""), std::string::npos)
       << first.message;
-  EXPECT_NE(first.message.find(", ...), got \"missing\""), std::string::npos) << first.message;
-  EXPECT_LT(first.message.size(), 200u);
+  EXPECT_NE(first.message.find("\"m10002\", ...) or of a classic material (one of 29 names: \"emerald\""),
+            std::string::npos)
+      << first.message;
+  EXPECT_NE(first.message.find(", ...; docs/SCENE.md lists them), got \"missing\""), std::string::npos) << first.message;
+  EXPECT_LT(first.message.size(), 400u);
   const ParseResult few = parse_scene_text(
-      R"({"materials":{"brass":{},"steel":{}},"objects":[{"shape":"cube","material":"gold"}]})");
+      R"({"materials":{"brass":{},"steel":{}},"objects":[{"shape":"cube","material":"tin"}]})");
   ASSERT_EQ(few.problems.size(), 1u);
-  EXPECT_NE(few.problems[0].message.find("(\"brass\", \"steel\"), got \"gold\""), std::string::npos)
+  EXPECT_NE(few.problems[0].message.find("(\"brass\", \"steel\") or of a classic material"), std::string::npos)
       << few.problems[0].message;
 }
 

@@ -150,7 +150,7 @@ INSTANTIATE_TEST_SUITE_P(
         Case{R"({"materials": {"m": 1}})", "/materials/m", "wrong_type", "expected object"},
         Case{R"({"objects": [{"shape": "cube", "material": "red"}], "materials": {"blue": {}}})",
              "/objects/0/material", "unknown_material",
-             "expected the name of a material in /materials (\"blue\"), got \"red\""},
+             "expected the name of a material in /materials (\"blue\") or of a classic material ("},
         Case{R"({"objects": [{"shape": "cube", "backMaterial": "red"}]})",
              "/objects/0/backMaterial", "unknown_material", "(none defined)"},
         Case{R"({"objects": [{"shape": "cube", "material": 3}]})", "/objects/0/material",

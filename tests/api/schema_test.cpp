@@ -350,7 +350,19 @@ TEST(ParameterTable, DefaultsAreTheParsersDefaults) {
       for (std::size_t at; (at = p.find('*')) != std::string::npos;) p.replace(at, 1, index);
       return p;
     };
-    EXPECT_EQ(canonical.at(json::json_pointer(replace_star("0"))), r["default"]) << pointer;
+    // Fields added after version 1 are left out of the canonical form at
+    // their defaults (FieldSpec::canonical_omits_default): absent there.
+    const json::json_pointer at(replace_star("0"));
+    if (!canonical.contains(at)) {
+      const std::string name = pointer.substr(pointer.rfind('/') + 1);
+      bool omitted = false;
+      for (const auto& f : scene_fields()) omitted |= f.spec.name == name && f.spec.canonical_omits_default;
+      for (const auto& f : object_fields()) omitted |= f.spec.name == name && f.spec.canonical_omits_default;
+      EXPECT_TRUE(omitted) << pointer << " is missing from the canonical form";
+      ++checked;
+      continue;
+    }
+    EXPECT_EQ(canonical.at(at), r["default"]) << pointer;
     if (r.contains("defaultOthers")) {
       EXPECT_EQ(canonical.at(json::json_pointer(replace_star("1"))), r["defaultOthers"]) << pointer;
     }
