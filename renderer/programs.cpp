@@ -120,6 +120,13 @@ std::size_t ProgramKeyHash::operator()(const ProgramKey& key) const {
 
 ProgramKey make_program_key(const Scene& scene, const Object& object) {
   ProgramKey key;
+  // GL_LIGHTING disabled: one colour at every vertex and on both sides
+  // (renderer.cpp's material_uniforms), so no light, side or shade model
+  // changes anything: one program, lighting nothing.
+  if (!scene.lighting) {
+    key.shininess_zero = true;
+    return key;
+  }
   key.shade_model = object.shade_model;
   key.reflection_term = scene.light_model.specular_term == SpecularTerm::reflection;
   key.local_viewer = scene.light_model.local_viewer;

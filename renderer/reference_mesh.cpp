@@ -2,14 +2,12 @@
 // (the same ones the GL path draws), carried to double, under a bounding
 // volume hierarchy; Moller-Trumbore per triangle.
 //
-// Facing: a triangle's front is the side its counter-clockwise winding
-// faces, (b - a) x (c - a), as GL decides it in window space (GL 2.1 §2.14.1
-// eq. 2.6) for every correctly wound mesh. The exception is the teapot:
-// freeglut winds it clockwise seen from outside (renderer/shapes_teapot.cpp),
-// so the GL path shows its outside as back faces under lightModel.twoSide.
-// The reference takes the teapot's outward normals as its front instead (the
-// reversed winding), because the reference draws what the shape means; under
-// twoSide the two renderers therefore disagree on the teapot by design.
+// Facing: a triangle's counter-clockwise side is the one its winding faces,
+// (b - a) x (c - a), as GL decides it in window space (GL 2.1 §2.14.1
+// eq. 2.6); the renderer turns it for an object's frontFace "cw". The teapot
+// is no exception: freeglut winds it clockwise seen from outside
+// (renderer/shapes_teapot.cpp), so under lightModel.twoSide its outside is
+// lit as back faces here as in GL, and frontFace "cw" makes it the front.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -60,8 +58,7 @@ struct RaySlabs {
 // The user's mesh keeps its double positions and normals (tessellate()
 // rounds them to float for GL; its triangle list and computed normals are
 // used as they are). Every other shape is tessellate()'s, float-exact.
-TriangleMesh::TriangleMesh(const Shape& shape, const glm::dmat3& normal_matrix)
-    : reversed_winding_(shape.kind == ShapeKind::teapot) {
+TriangleMesh::TriangleMesh(const Shape& shape, const glm::dmat3& normal_matrix) {
   const MeshData mesh = tessellate(shape);
   const bool user = shape.kind == ShapeKind::mesh;
   const auto position = [&](std::uint32_t i) {
@@ -170,8 +167,7 @@ std::optional<Hit> TriangleMesh::intersect(const Ray& ray) const {
   hit.position = best->a + best_u * best->edge1 + best_v * best->edge2;
   hit.normal =
       (1 - best_u - best_v) * best->normal_a + best_u * best->normal_b + best_v * best->normal_c;
-  const glm::dvec3 winding = glm::cross(best->edge1, best->edge2);
-  hit.facing_normal = reversed_winding_ ? -winding : winding;
+  hit.facing_normal = glm::cross(best->edge1, best->edge2);
   return hit;
 }
 

@@ -43,7 +43,8 @@ struct PreparedObject {
   glm::dmat4 modelview{1.0}, inverse{1.0};
   glm::dmat3 normal_matrix{1.0};  // inverse transpose of the modelview's 3x3 (§2.11.3)
   // +1, or -1 for a mirroring modelview: it reverses the window-space
-  // winding, and so which side GL calls the front, without turning normals.
+  // winding, and so which side GL calls the front, without turning normals;
+  // turned again for frontFace "cw" (glFrontFace(GL_CW)).
   double winding_sign = 1;
   bool affine = true;  // last row (0, 0, 0, 1): t is the same in object and eye space
   std::unique_ptr<TriangleMesh> mesh;  // null for analytic shapes
@@ -69,7 +70,7 @@ std::optional<PreparedObject> prepare_object(const Object& object, const glm::dm
   out.inverse = glm::inverse(out.modelview);
   if (!is_finite(out.inverse)) return std::nullopt;
   out.normal_matrix = glm::transpose(glm::inverse(linear));
-  out.winding_sign = determinant < 0 ? -1 : 1;
+  out.winding_sign = (determinant < 0) != (object.front_face == FrontFace::cw) ? -1 : 1;
   const glm::dvec4 last_row(out.modelview[0][3], out.modelview[1][3], out.modelview[2][3],
                             out.modelview[3][3]);
   out.affine = last_row == glm::dvec4(0, 0, 0, 1);
@@ -151,6 +152,9 @@ glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
   }
   if (!nearest) return setup.background;
   const PreparedObject& object = *nearest->object;
+  // GL_LIGHTING disabled: the current colour, the front material's diffuse
+  // on either side, clamped as GL clamps it (§2.14.6).
+  if (!setup.scene.lighting) return glm::clamp(object.object->material.diffuse, 0.0, 1.0);
   const glm::dvec3 normal_eye = rescaled(object.normal_matrix * rescaled(nearest->hit.normal));
   const glm::dvec3 facing_eye =
       object.winding_sign * (object.normal_matrix * rescaled(nearest->hit.facing_normal));

@@ -15,9 +15,12 @@
 // - depth: the nearest hit between the near and far planes wins; on a tie
 //   the object drawn first (GL_LESS);
 // - facing: a hit is a back face when its surface's front normal points away
-//   from the eye (window-space winding for a correctly wound mesh); the
-//   teapot's front is its outside (see renderer/reference_mesh.cpp); back
-//   faces take back_material and -n under lightModel.twoSide;
+//   from the eye: window-space winding as GL decides it, counter-clockwise
+//   or (frontFace "cw") clockwise, so the teapot (wound clockwise, see
+//   renderer/reference_mesh.cpp) shows its outside as back faces unless its
+//   frontFace is "cw"; back faces take back_material and -n under
+//   lightModel.twoSide;
+// - lighting false: every hit is the front material's diffuse, clamped;
 // - colour: LitColor::sum(), clamped per sub-sample; the background where
 //   nothing is hit (clamped to [0,1] except for float output, as a clear of
 //   a fixed-point buffer clamps); sub-samples averaged in double; output in

@@ -27,10 +27,11 @@ struct Hit {
   double t = 0;
   glm::dvec3 position{0};  // object space
   glm::dvec3 normal{0};    // object space, shading normal (any length)
-  // Object space; decides facing (its side towards the ray is the front).
-  // For analytic shapes the outward surface normal, for triangles the
-  // winding's (b - a) x (c - a), for the teapot its reverse (see
-  // reference_mesh.cpp).
+  // Object space; decides facing (its side towards the ray is the
+  // counter-clockwise side, the front under frontFace "ccw"). For analytic
+  // shapes the outward surface normal (GLU and GLUT wind them
+  // counter-clockwise from outside), for triangles the winding's
+  // (b - a) x (c - a) (see reference_mesh.cpp).
   glm::dvec3 facing_normal{0};
 };
 
@@ -71,7 +72,6 @@ class TriangleMesh {
 
   std::vector<Triangle> triangles_;
   std::vector<Node> nodes_;
-  bool reversed_winding_ = false;  // the teapot: CW seen from outside
 };
 
 }  // namespace glint::reference_detail

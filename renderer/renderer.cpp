@@ -72,6 +72,13 @@ MaterialUniforms material_uniforms(const Scene& scene, const std::vector<EyeLigh
         drawable(glm::dvec3(m.emission) + glm::dvec3(m.ambient) * glm::dvec3(scene.light_model.ambient));
     u.alpha[side] = static_cast<float>(m.diffuse.a);
     u.shininess[side] = static_cast<float>(m.shininess);
+    // GL_LIGHTING disabled: the current colour, the front material's diffuse
+    // (as glColor4fv(diffuse) would set it), on both sides; no emission, no
+    // ambient (there are no lights: the products stay zero). The shader clamps it.
+    if (!scene.lighting) {
+      u.scene_color[side] = drawable(glm::dvec3(object.material.diffuse));
+      u.alpha[side] = static_cast<float>(object.material.diffuse.a);
+    }
   }
   return u;
 }
@@ -193,7 +200,7 @@ struct Renderer::Impl {
   }
 
   void draw_objects(const Scene& scene, RenderStats& stats) {
-    const std::vector<EyeLight> lights = eye_lights(scene);
+    const std::vector<EyeLight> lights = scene.lighting ? eye_lights(scene) : std::vector<EyeLight>{};
     const LightUniforms light_values = light_uniforms(lights);
     const glm::dmat4 view = view_matrix(scene.camera);
     const glm::dmat4 projection = projection_matrix(scene.camera, scene.width, scene.height);
@@ -202,6 +209,8 @@ struct Renderer::Impl {
       const Program& program =
           programs.get(uber_shader ? uber_program_key(features.shade_model) : features);
       glUseProgram(program.id);
+      // gl_FrontFacing follows it, and with it the side two-sided lighting picks.
+      glFrontFace(object.front_face == FrontFace::cw ? GL_CW : GL_CCW);
       set_feature_uniforms(program, features);  // uber only
       set_transform_uniforms(program.uniforms, projection, view * model_matrix(object.transform));
       set_light_uniforms(program.uniforms, light_values);

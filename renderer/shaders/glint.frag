@@ -23,8 +23,8 @@ SHADE in vec3 v_back_secondary;
 layout(location = 0) out vec4 o_color;
 
 void main() {
-  // Facing by window-space winding (gl_FrontFacing, GL_CCW), as GL decides it
-  // (§2.14.1 eq. 2.6), not by the sign of n.v.
+  // Facing by window-space winding (gl_FrontFacing, as glFrontFace sets it
+  // per object), as GL decides it (§2.14.1 eq. 2.6), not by the sign of n.v.
   bool back = TWO_SIDE && !gl_FrontFacing;
 #if PER_FRAGMENT
   vec3 n = safe_normalize(v_normal_eye);

@@ -361,6 +361,45 @@ Scene two_sided_separate(ShadeModel s) {
   return scene;
 }
 
+// GLUT's teapot is wound clockwise: under twoSide its outside is lit as back
+// faces (blue) with frontFace "ccw", as front faces (the warm material) with
+// "cw"; a square beside them, seen from its front, turns the other way.
+Scene teapot_front_face(ShadeModel s) {
+  Scene scene = base_scene(s);
+  scene.light_model.two_side = true;
+  scene.lights = {directional({0.3, 0.6, 1}, gray(1), gray(1)),
+                  point({0, 1, -3}, rgb(0.3, 0.2, 0.1), gray(0.4))};
+  Object ccw = object(shape(ShapeKind::teapot), {translate(-1.1, 0.3, 0), rotate(20, 1, 0, 0), scale(0.5)},
+                      shiny(rgb(0.8, 0.5, 0.2), gray(0.8), 30), s);
+  ccw.back_material = material(gray(0.1), rgb(0.1, 0.2, 0.9), gray(0.5), 10);
+  Object cw = ccw;
+  cw.front_face = FrontFace::cw;
+  cw.transform = {translate(1.1, 0.3, 0), rotate(20, 1, 0, 0), scale(0.5)};
+  Object square_cw = cw;
+  square_cw.shape = square(4, 4);
+  square_cw.transform = {translate(-0.5, -1.5, 0), scale(1, 0.7, 1)};
+  scene.objects = {ccw, cw, square_cw};
+  return scene;
+}
+
+// GL_LIGHTING disabled: each object its front diffuse (alpha too), on both
+// sides, whatever its emission, the lights, two-sided lighting or the shade model.
+Scene lighting_off(ShadeModel s) {
+  Scene scene = base_scene(s);
+  scene.lighting = false;
+  scene.light_model.two_side = true;
+  scene.light_model.ambient = rgb(0.3, 0.2, 0.1);
+  scene.lights = {directional({0.3, 0.6, 1}, gray(1), gray(1))};
+  scene.background = rgb(0.1, 0.1, 0.2, 0.5);
+  Object ball = object(sphere(24, 12, 0.8), {translate(-1, 0, 0)},
+                       material(gray(0.5), rgb(0.2, 0.6, 0.4, 0.6), gray(1), 10, rgb(0.5, 0, 0)), s);
+  Object back = object(square(4, 4), {translate(1, 0, 0), rotate(160, 0, 1, 0), translate(-0.5, -0.5, 0)},
+                       material(gray(0.2), rgb(1.4, -0.2, 0.8)), s);
+  back.back_material = material(gray(0.1), rgb(0.1, 0.8, 0.2));
+  scene.objects = {ball, back};
+  return scene;
+}
+
 }  // namespace
 
 std::vector<ConformanceCase> hand_picked_cases() {
@@ -403,6 +442,8 @@ std::vector<ConformanceCase> hand_picked_cases() {
       {"homogeneous-lights", homogeneous_lights},
       {"alpha-and-background", alpha_and_background},
       {"coarse-sphere", coarse_sphere},
+      {"teapot-front-face-cw", teapot_front_face},
+      {"lighting-off", lighting_off},
   };
   std::vector<ConformanceCase> cases;
   for (ShadeModel shade : {ShadeModel::flat, ShadeModel::smooth}) {

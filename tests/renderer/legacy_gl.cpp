@@ -148,6 +148,9 @@ void LegacyRenderer::draw_object(const Object& object, const glm::dmat4& view, b
   glLoadMatrixd(glm::value_ptr(modelview));
   set_material(GL_FRONT, object.material, avoid_zero_shininess);
   set_material(GL_BACK, object.back_material, avoid_zero_shininess);
+  // The current colour, what GL draws with GL_LIGHTING disabled (docs/SCENE.md, "Lighting off").
+  glColor4fv(to_float(object.material.diffuse).v);
+  glFrontFace(object.front_face == FrontFace::cw ? GL_CW : GL_CCW);
   glShadeModel(object.shade_model == ShadeModel::flat ? GL_FLAT : GL_SMOOTH);
   glBindBuffer(GL_ARRAY_BUFFER, mesh.vertices);
   glVertexPointer(3, GL_FLOAT, 0, nullptr);
@@ -220,7 +223,10 @@ std::vector<std::uint8_t> LegacyRenderer::render(const Scene& scene, RenderTimin
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
-  glEnable(GL_LIGHTING);
+  if (scene.lighting)
+    glEnable(GL_LIGHTING);
+  else
+    glDisable(GL_LIGHTING);
   glEnable(GL_NORMALIZE);  // docs/LIGHTING.md: normals renormalized, as TW enables
   glDisable(GL_COLOR_MATERIAL);
   glFrontFace(GL_CCW);

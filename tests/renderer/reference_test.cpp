@@ -286,6 +286,17 @@ Scene torus_edge_on() {
   return s;
 }
 
+// GLUT's clockwise teapot under twoSide, with a red back material: with
+// frontFace "ccw" its outside is back faces in both renderers, with "cw" front.
+Scene two_sided_teapot(FrontFace front_face) {
+  Scene s = triangle_shapes();
+  s.objects.resize(1);
+  s.light_model.two_side = true;
+  s.objects[0].front_face = front_face;
+  s.objects[0].back_material = shiny({0.9, 0.1, 0.1, 1}, 0.3, 10);
+  return s;
+}
+
 TEST(ReferenceAgreement, PhongAtHighTessellation) {
   struct Case {
     const char* name;
@@ -297,7 +308,9 @@ TEST(ReferenceAgreement, PhongAtHighTessellation) {
                         {"cylinder-239x32", cylinder_scene()},
                         {"cone-256x64", cone_scene()},
                         {"torus-edge-on", torus_edge_on()},
-                        {"teapot-dodecahedron", triangle_shapes()}};
+                        {"teapot-dodecahedron", triangle_shapes()},
+                        {"teapot-two-side-ccw", two_sided_teapot(FrontFace::ccw)},
+                        {"teapot-two-side-cw", two_sided_teapot(FrontFace::cw)}};
   // Measured on llvmpipe (Mesa 22.3.6, Debian 12): max 1 level off edges in
   // every case (float32 GLSL and the double reference rounding to opposite
   // sides of a half level), mean 0.000 (the square) to 0.016 levels (the
@@ -532,28 +545,38 @@ TEST(ReferenceShapes, EveryKindRendersSomethingWithoutNan) {
   }
 }
 
-TEST(ReferenceShapes, TeapotOutsideIsItsFront) {
-  // freeglut winds the teapot clockwise; the reference takes its outward
-  // normals as the front (reference_mesh.cpp), so under twoSide its outside
-  // shows the front material, never the (red) back one.
-  Scene s = base_scene(48, ShadeModel::smooth);
-  s.light_model.two_side = true;
-  s.lights.push_back(default_light(0));
-  Object teapot = object(default_shape(ShapeKind::teapot), {rotate(20, 1, 0, 0)}, Material{});
-  teapot.back_material.diffuse = {1, 0, 0, 1};
-  teapot.back_material.ambient = {1, 0, 0, 1};
-  s.objects.push_back(teapot);
-  const Image image = render_reference(s, {.supersample = 1});
-  int covered = 0, red = 0;
-  for (int y = 0; y < 48; ++y)
-    for (int x = 0; x < 48; ++x) {
-      const auto p = pixel(image, x, y);
-      if (p[3] == 0) continue;
-      ++covered;
-      if (p[0] > p[1]) ++red;
+// freeglut winds the teapot clockwise: under twoSide its outside is back
+// faces (red) as in GL, unless its frontFace is "cw" (the grey front material).
+// Both renderers, the same verdict on every covered pixel's side.
+TEST(ReferenceShapes, TeapotOutsideIsItsBackUnlessFrontFaceIsCw) {
+  for (const FrontFace front_face : {FrontFace::ccw, FrontFace::cw}) {
+    Scene s = base_scene(48, ShadeModel::smooth);
+    s.light_model.two_side = true;
+    s.lights.push_back(default_light(0));
+    Object teapot = object(default_shape(ShapeKind::teapot), {rotate(20, 1, 0, 0)}, Material{});
+    teapot.back_material.diffuse = {1, 0, 0, 1};
+    teapot.back_material.ambient = {1, 0, 0, 1};
+    teapot.front_face = front_face;
+    s.objects.push_back(teapot);
+    for (const bool reference : {false, true}) {
+      const Image image =
+          reference ? render_reference(s, {.supersample = 1}) : shared_renderer().render(s);
+      int covered = 0, red = 0;
+      for (int y = 0; y < 48; ++y)
+        for (int x = 0; x < 48; ++x) {
+          const auto p = pixel(image, x, y);
+          if (p[3] == 0) continue;
+          ++covered;
+          if (p[0] > p[1]) ++red;
+        }
+      const char* what = reference ? "reference" : "gl";
+      EXPECT_GT(covered, 200) << what;
+      if (front_face == FrontFace::cw)
+        EXPECT_EQ(red, 0) << what << ": the outside must show the front material";
+      else
+        EXPECT_GT(red, covered * 9 / 10) << what << ": the outside must show the back material";
     }
-  EXPECT_GT(covered, 200);
-  EXPECT_EQ(red, 0);
+  }
 }
 
 TEST(ReferenceSpeed, SphereAt256SquaredWith8x8Samples) {
