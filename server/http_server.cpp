@@ -382,6 +382,10 @@ void HttpServer::install_hooks() {
     // status the handler set: a part is 206 (a multi-range request arrives
     // here without its Range header, whole, 200).
     if (res.status == 200 && res.has_header("Content-Range")) res.status = 206;
+    // cpp-httplib 0.11 gives every bodiless response "Content-Length: 0";
+    // RFC 9110 §8.6 forbids it on a 204, and on a 304 unless it equals the
+    // 200's length (a client may take it for the image's): none is sent.
+    if (res.status == 204 || res.status == 304) res.headers.erase("Content-Length");
     if (!service_.options.allow_origins.empty()) {
       // CORS only for the origins named; the answer varies with Origin either way.
       res.set_header("Vary", res.has_header("Vary") ? res.get_header_value("Vary") + ", Origin" : "Origin");

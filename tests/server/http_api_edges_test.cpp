@@ -1,7 +1,11 @@
 // The API's edges as a student with curl meets them (issue 16 item 10):
 // curl's default Content-Type named in the 415, GET /v1/render?preset= for
 // <img> tags with size overrides, and the words of counted things.
+#include <algorithm>
+#include <cctype>
+
 #include "http_expect.h"
+#include "raw_client.h"
 #include "server/text.h"
 #include "server_process.h"
 
@@ -68,6 +72,49 @@ TEST_F(HttpApiEdges, AnUnknownPresetOrAmbiguousQueryIsAProblem) {
   EXPECT_NE(body.value("detail", "").find("teddy-bear"), std::string::npos) << "the presets are listed";
   expect_problem(client.Get("/v1/render?preset=sphere&scene=%7B%7D"), 400, "conflicting_parameters");
   expect_problem(client.Get("/v1/render"), 400, "missing_scene");
+}
+
+// The head as written, lower-cased: header names are case-insensitive.
+std::string lower_head(const std::string& response) {
+  std::string head = response.substr(0, response.find("\r\n\r\n") + 4);
+  std::transform(head.begin(), head.end(), head.begin(), [](unsigned char c) { return std::tolower(c); });
+  return head;
+}
+
+// RFC 9110 §8.6: a 304 may carry Content-Length only if it equals the 200's
+// (a client may take it for the image's length): glint sends none. Read from
+// the raw bytes, POST and GET alike, and the keep-alive connection goes on.
+TEST_F(HttpApiEdges, A304CarriesNoContentLength) {
+  httplib::Client client = server_->client();
+  const std::string scene = R"({"width": 8, "height": 8})";
+  httplib::Result first = client.Post("/v1/render", scene, "application/json");
+  ASSERT_TRUE(first && first->status == 200);
+  const std::string etag = first->get_header_value("ETag");
+  ASSERT_FALSE(etag.empty());
+  EXPECT_TRUE(first->has_header("Content-Length")) << "the 200 has one";
+
+  Raw raw(server_->port());
+  ASSERT_TRUE(raw.connected());
+  raw.send("POST /v1/render HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+           "If-None-Match: " + etag + "\r\nContent-Length: " + std::to_string(scene.size()) +
+           "\r\n\r\n" + scene);
+  std::string response = raw.response();
+  ASSERT_EQ(status_of(response), 304) << response;
+  EXPECT_EQ(lower_head(response).find("content-length"), std::string::npos) << response;
+  EXPECT_EQ(header_of(response, "ETag"), etag);
+  EXPECT_EQ(body_of(response), "");
+
+  const std::string get = "/v1/render?preset=sphere&width=8&height=8";
+  httplib::Result by_get = client.Get(get);
+  ASSERT_TRUE(by_get && by_get->status == 200);
+  raw.send("GET " + get + " HTTP/1.1\r\nHost: 127.0.0.1\r\nIf-None-Match: " +
+           by_get->get_header_value("ETag") + "\r\n\r\n");
+  response = raw.response();
+  ASSERT_EQ(status_of(response), 304) << response;
+  EXPECT_EQ(lower_head(response).find("content-length"), std::string::npos) << response;
+
+  raw.send("GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");  // the same connection
+  EXPECT_EQ(status_of(raw.response()), 200);
 }
 
 TEST(Wording, CountsAreSingularForOne) {
