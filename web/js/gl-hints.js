@@ -1,8 +1,7 @@
 // One-line notes where GL's rules surprise, read from the scene alone:
 // {pointer, text, surprise}. A surprise is also listed under the image; a
-// plain note only sits beside its control. The teapot's winding needs the
-// frontFace field (not in the contract yet): until then the note says what GL
-// does with it.
+// plain note only sits beside its control. The teapot's winding: the note
+// points to the object's frontFace ("cw" is GL's glFrontFace(GL_CW)).
 import { joinPointer } from './scene.js';
 
 // GLUT's teapot is wound clockwise (glutSolidTeapot's patches), its other
@@ -20,6 +19,9 @@ const positionNote = (w) => (w === 0
  */
 export function glHints(scene, lightDefaults, materialDefaults) {
   const hints = [];
+  if (scene.lighting === false)
+    hints.push({ pointer: '/lighting', text: 'Lighting off (glDisable(GL_LIGHTING)): each object is drawn in one colour, its front '
+      + 'material\'s diffuse, as glColor would set it: no lights, no ambient, no emission, the same on both sides.' });
   const lights = Array.isArray(scene.lights) ? scene.lights : [{}];
   lights.forEach((light, i) => {
     const defaults = lightDefaults(i);
@@ -33,11 +35,11 @@ export function glHints(scene, lightDefaults, materialDefaults) {
   const twoSide = scene.lightModel?.twoSide === true;
   (Array.isArray(scene.objects) ? scene.objects : []).forEach((object, i) => {
     if (!object || typeof object !== 'object') return;
-    if (twoSide && kClockwiseShapes.includes(object.shape))
+    if (twoSide && kClockwiseShapes.includes(object.shape) && object.frontFace !== 'cw')
       hints.push({ pointer: `/objects/${i}`, surprise: true,
         text: `GLUT's ${object.shape} is wound clockwise, so with twoSide its outside is lit with the back material `
           + '(the front one when there is no backMaterial) and the normal reversed: dark, with colour only at the rim. '
-          + 'GL\'s answer is glFrontFace(GL_CW); until the scene can say that, turn twoSide off for the teapot.' });
+          + 'GL\'s answer is glFrontFace(GL_CW): set this object\'s frontFace to "cw".' });
     materialHints(scene, object.material, `/objects/${i}/material`, materialDefaults, hints);
     if (object.backMaterial !== undefined) materialHints(scene, object.backMaterial, `/objects/${i}/backMaterial`, materialDefaults, hints);
   });

@@ -72,9 +72,13 @@ function objectSection(ctx, schema, scene, object, index, open) {
     h('p.hint', {}, schema.shapeDescription(object.shape)),
     shapeField, ...parameters, shade,
     transformSection(ctx, schema, object, base));
+  // Which winding is the front: what two-sided lighting's back material follows.
+  const frontFace = selectField(ctx, { pointer: `${base}/frontFace`, leaf: schema.objectLeaf(object.shape, 'frontFace'),
+    label: 'frontFace', onchange: (value) => { ctx.setQuiet(`${base}/frontFace`, value); ctx.rebuild(); } });
   return section(ctx, { pointer: base, title: `Object ${index} · ${object.shape ?? '?'}${materialName}`, actions, className: 'object', open },
     materialSection(ctx, schema, scene, `${base}/material`, 'material (front)'),
     backMaterialSection(ctx, schema, scene, object, base),
+    frontFace,
     geometry);
 }
 
@@ -152,24 +156,36 @@ function stepField(ctx, kinds, steps, transformPointer, j) {
     h('div.step-head', {}, h('span.step-title', {}, `step ${j}: ${name}`), ...actions), field);
 }
 
-/** A material editor at `pointer`: inline (TW-simple or full GL) or a name in /materials. */
+/**
+ * A material editor at `pointer`: inline (TW-simple or full GL), a name in
+ * /materials, or a classic OpenGL material's name (those /materials does not define).
+ */
 function materialSection(ctx, schema, scene, pointer, title, { named = true } = {}) {
   const value = ctx.get(pointer);
   const names = Object.keys(scene.materials ?? {});
+  const classic = schema.classicMaterials().filter((n) => !names.includes(n));
   const children = [];
-  if (named && (names.length || typeof value === 'string')) {
+  if (named) {
     const id = uid();
     const select = h('select', { id },
-      h('option', { value: '' }, '(inline material)'), ...names.map((n) => h('option', { value: n }, n)));
+      h('option', { value: '' }, '(inline material)'),
+      names.length ? h('optgroup', { label: 'Named materials' }, ...names.map((n) => h('option', { value: n }, n))) : null,
+      classic.length ? h('optgroup', { label: 'Classic OpenGL materials' }, ...classic.map((n) => h('option', { value: n }, n))) : null);
     select.value = typeof value === 'string' ? value : '';
     select.addEventListener('change', () => {
       if (select.value) ctx.setQuiet(pointer, select.value);
-      else ctx.setQuiet(pointer, clone(scene.materials?.[value] ?? {}));  // an inline copy to edit
+      else ctx.setQuiet(pointer, clone(scene.materials?.[value] ?? schema.classicMaterial(value) ?? {}));  // an inline copy to edit
       ctx.rebuild();
     });
     children.push(h('div.field', {}, h('div.field-head', {}, h('label', { for: id }, 'uses'), h('code.gl', {}, 'glMaterial')), select));
   }
-  if (typeof value === 'string') {
+  if (typeof value === 'string' && !names.includes(value) && schema.classicMaterial(value)) {
+    const m = schema.classicMaterial(value);
+    const rgb = (c) => c.slice(0, 3).join(', ');
+    children.push(h('p.hint.classic', {}, `"${value}", the classic OpenGL material: ambient ${rgb(m.ambient)}; `
+      + `diffuse ${rgb(m.diffuse)}; specular ${rgb(m.specular)}; shininess ${Math.round(m.shininess * 1000) / 1000}. `
+      + 'Choose "(inline material)" to edit a copy.'));
+  } else if (typeof value === 'string') {
     children.push(h('p.hint', {}, `Edits go to the named material "${value}" under Named materials.`));
   } else {
     children.push(...materialFields(ctx, schema, pointer, value ?? {}));

@@ -44,7 +44,7 @@ export function autoField(ctx, pointer, leaf, options = {}) {
 
 /** Image size, format, sampling, renderer: everything that is not the lecture's, folded. */
 export function outputSection(ctx, schema) {
-  const keys = ordered(schema.root.properties, kOutputOrder, [...kNestedSceneKeys, 'shadeModel']);
+  const keys = ordered(schema.root.properties, kOutputOrder, [...kNestedSceneKeys, 'shadeModel', 'lighting']);
   return section(ctx, { pointer: '', title: 'Output settings', open: false, className: 'output' },
     h('p.hint', {}, 'Image size, background, sampling, format, detail and renderer.'),
     ...keys.map((key) => autoField(ctx, `/${key}`, schema.sceneLeaf(key))));
@@ -74,7 +74,11 @@ export function cameraSection(ctx, schema, scene) {
 
 export function lightModelSection(ctx, schema) {
   const keys = ordered(schema.properties('lightModel'), kLightModelOrder);
+  // glEnable(GL_LIGHTING) is the scene's, not the light model's; it leads here,
+  // beside what it switches off (the teddy-bear demo's direct colour vs lighting).
+  const lighting = checkField(ctx, { pointer: '/lighting', leaf: schema.sceneLeaf('lighting'), label: 'lighting' });
   return section(ctx, { pointer: '/lightModel', title: 'Light model' },
+    lighting,
     ...keys.map((key) => {
       const leaf = schema.lightModelLeaf(key);
       // The global ambient is usually a grey: TW's twAmbient(value).

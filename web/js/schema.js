@@ -59,6 +59,10 @@ export class SceneSchema {
     const branch = this.branches.get(shape) ?? [...this.branches.values()][0];
     return this.leaf(name, branch?.properties[name]);
   }
+  /** The classic OpenGL materials' names ($defs.classicMaterial), usable where /materials lacks them. */
+  classicMaterials() { return this.defs.classicMaterial?.enum ?? []; }
+  /** A classic material's values ({ambient, diffuse, specular, emission, shininess}), or undefined. */
+  classicMaterial(name) { return this.defs.classicMaterial?.['x-materials']?.[name]; }
   requiredShapeKeys(shape) { return (this.branches.get(shape)?.required ?? []).filter((k) => k !== 'shape'); }
 
   /** {key: default} of a $defs entry ('camera', 'material', …); a key with no default is left out. */

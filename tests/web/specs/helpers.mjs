@@ -140,3 +140,15 @@ export const spotOnSquare = (x) => ({
   objects: [{ shape: 'square', shadeModel: 'phong', material: { color: 0.9 },
     transform: [{ translate: [-2, -2, 0] }, { scale: [4, 4, 1] }] }],
 });
+
+/** The RGBA of the shown image at fractions (fx, fy) of its width and height (0,0 top left). */
+export async function imagePixel(page, fx, fy) {
+  return page.evaluate(async ({ fx, fy }) => {
+    const bitmap = await createImageBitmap(window.glint.current.blob, { colorSpaceConversion: 'none', premultiplyAlpha: 'none' });
+    const canvas = new OffscreenCanvas(bitmap.width, bitmap.height);
+    const g = canvas.getContext('2d');
+    g.drawImage(bitmap, 0, 0);
+    const x = Math.min(bitmap.width - 1, Math.floor(fx * bitmap.width)), y = Math.min(bitmap.height - 1, Math.floor(fy * bitmap.height));
+    return [...g.getImageData(x, y, 1, 1).data];
+  }, { fx, fy });
+}
