@@ -88,6 +88,7 @@ json canonical_json(const Scene& scene) {
   out["materials"] = json::object();
   out["objects"] = json::array();
   for (const Object& object : scene.objects) out["objects"].push_back(object_json(scene, object));
+  if (!scene.terms.empty()) out["terms"] = scene.terms;  // absent: every term (and the same ETag as before)
   return out;
 }
 
@@ -234,6 +235,16 @@ std::string canonical_text(const Scene& scene) {
     o += ']';
   });
   text.member("materials", [](std::string& o) { o += "{}"; });
+  // Absent when every term is drawn, so that scenes without it keep their text (and ETag).
+  if (!scene.terms.empty())
+    text.member("terms", [&](std::string& o) {
+      o += '[';
+      for (std::size_t i = 0; i < scene.terms.size(); ++i) {
+        if (i > 0) o += ',';
+        o += '"' + scene.terms[i] + '"';  // validated names: nothing to escape
+      }
+      o += ']';
+    });
   text.member("objects", [&](std::string& o) {
     o += '[';
     for (std::size_t i = 0; i < scene.objects.size(); ++i) {

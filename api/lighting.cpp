@@ -48,12 +48,19 @@ glm::dvec4 LitColor::sum() const {
 }
 
 LitColor light_point(const LightModel& model, const std::vector<EyeLight>& lights,
-                     const Material& material, const glm::dvec3& position, glm::dvec3 normal) {
+                     const Material& material, const glm::dvec3& position, glm::dvec3 normal,
+                     LightingReport* report) {
   const glm::dvec3 n = normalized(normal);
   const glm::dvec3 view_dir = model.local_viewer ? normalized(-position) : glm::dvec3(0, 0, 1);
-  glm::dvec3 primary = glm::dvec3(material.emission) + glm::dvec3(material.ambient) * glm::dvec3(model.ambient);
+  const glm::dvec3 emission(material.emission);
+  const glm::dvec3 global_ambient = glm::dvec3(material.ambient) * glm::dvec3(model.ambient);
+  glm::dvec3 primary = emission + global_ambient;
   glm::dvec3 secondary(0);
+  if (report) *report = {n, view_dir, emission, global_ambient, {}, {}, {}};
   for (const EyeLight& light : lights) {
+    LightTermReport term;
+    term.positional = light.positional;
+    term.spot = light.spot;
     glm::dvec3 light_dir = light.direction;
     double factor = 1;
     if (light.positional) {
@@ -61,21 +68,34 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
       const double d = length_of(to_light);  // a light at 1e300 too
       light_dir = d > 0 ? to_light / d : n;  // a light on the surface: see lighting.glsl
       factor = 1 / attenuation_denominator(light.attenuation, d);
+      term.distance = d;
+      term.attenuation = factor;
     }
     if (light.spot) {
       const double c = glm::dot(-light_dir, light.spot_direction);
-      factor *= c >= light.spot_cos_cutoff ? power(std::max(c, 0.0), light.spot_exponent) : 0.0;
+      const double spot = c >= light.spot_cos_cutoff ? power(std::max(c, 0.0), light.spot_exponent) : 0.0;
+      factor *= spot;
+      term.spot_cos = c;
+      term.spot_excluded = !(c >= light.spot_cos_cutoff);
+      term.spot_factor = spot;
     }
     const double n_dot_l = glm::dot(n, light_dir);
-    const glm::dvec3 lit = glm::dvec3(material.ambient) * glm::dvec3(light.ambient) +
-                           std::max(n_dot_l, 0.0) * glm::dvec3(material.diffuse) * glm::dvec3(light.diffuse);
+    const glm::dvec3 ambient = glm::dvec3(material.ambient) * glm::dvec3(light.ambient);
+    const glm::dvec3 diffuse = std::max(n_dot_l, 0.0) * glm::dvec3(material.diffuse) * glm::dvec3(light.diffuse);
+    const glm::dvec3 lit = ambient + diffuse;
     glm::dvec3 specular(0);
     if (n_dot_l > 0) {  // the specular gate f_i
-      const double base = model.specular_term == SpecularTerm::reflection
-                              ? glm::dot(glm::reflect(-light_dir, n), view_dir)
-                              : glm::dot(n, normalized(light_dir + view_dir));
-      specular = power(std::max(base, 0.0), material.shininess) * glm::dvec3(material.specular) *
-                 glm::dvec3(light.specular);
+      const glm::dvec3 axis = model.specular_term == SpecularTerm::reflection
+                                  ? glm::reflect(-light_dir, n)
+                                  : normalized(light_dir + view_dir);
+      const double base = model.specular_term == SpecularTerm::reflection ? glm::dot(axis, view_dir)
+                                                                          : glm::dot(n, axis);
+      const double shine = power(std::max(base, 0.0), material.shininess);
+      specular = shine * glm::dvec3(material.specular) * glm::dvec3(light.specular);
+      term.gate = true;
+      term.half_vector = axis;
+      term.n_dot_h = base;
+      term.specular_power = shine;
     }
     if (model.color_control == ColorControl::separate_specular) {
       primary += factor * lit;
@@ -83,6 +103,18 @@ LitColor light_point(const LightModel& model, const std::vector<EyeLight>& light
     } else {
       primary += factor * (lit + specular);
     }
+    if (report) {
+      term.light_dir = light_dir;
+      term.n_dot_l = n_dot_l;
+      term.ambient = factor * ambient;
+      term.diffuse = factor * diffuse;
+      term.specular = factor * specular;
+      report->lights.push_back(term);
+    }
+  }
+  if (report) {
+    report->primary = primary;
+    report->secondary = secondary;
   }
   LitColor out;
   out.primary = glm::dvec4(clamp01(primary), std::clamp(material.diffuse.a, 0.0, 1.0));

@@ -11,6 +11,7 @@
 
 #include "api/detail.h"
 #include "api/parse_internal.h"
+#include "api/terms_parse.h"
 
 namespace glint {
 namespace parsing {
@@ -183,6 +184,7 @@ void cap_problems(std::vector<Problem>& problems) {
 template <class J>
 void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& document, Scene& scene) {
   const J* objects = nullptr;
+  const J* terms = nullptr;
   std::size_t objects_at = 0;
   std::map<std::string, Material> materials;
   read_fields(ctx, "", document, scene_fields(), scene,
@@ -193,7 +195,10 @@ void read_top_level(Context& ctx, std::vector<Problem>& problems, const J& docum
                 if (name == "lights") scene.lights = read_lights(ctx, pointer, value);
                 if (name == "materials") materials = read_materials(ctx, pointer, value);
                 if (name == "objects") objects = &value, objects_at = problems.size();
+                if (name == "terms") terms = &value;
               });
+  // Read after the lights, wherever it stands: "light:N" must name one.
+  if (terms != nullptr) scene.terms = read_terms(ctx, "/terms", *terms, scene.lights.size());
   if (objects == nullptr) return;
   std::vector<Problem> object_problems;
   Context object_ctx(ctx.limits(), object_problems);

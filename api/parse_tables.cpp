@@ -89,6 +89,12 @@ constexpr Field<Scene> kSceneFields[] = {
       .description = "named materials, usable by name in objects", .custom = true}},
     {{.name = "objects", .type = T::array, .description = "what is drawn, in order",
       .custom = true}},
+    {{.name = "terms", .type = T::array,
+      .description = "glint: draw only these contributions of the lighting equation: "
+                     "\"emission\", \"globalAmbient\" (a_cm·a_cs), \"ambient\", \"diffuse\", "
+                     "\"specular\" (of every light), \"light:N\" (all of lights[N]); a union, "
+                     "clamped after the sum; absent: all (docs/LIGHTING.md)",
+      .custom = true}},
 };
 
 constexpr Field<Camera> kCameraFields[] = {

@@ -154,6 +154,8 @@ struct Scene {
   LightModel light_model;
   std::vector<Light> lights{default_light(0)};
   std::vector<Object> objects;
+  // glint: the contributions drawn (api/terms.h), sorted; empty: all of them.
+  std::vector<std::string> terms;
 
   friend bool operator==(const Scene&, const Scene&) = default;
 };

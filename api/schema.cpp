@@ -157,6 +157,13 @@ json scene_custom(const FieldSpec& spec) {
   if (spec.name == "materials")
     return {{"type", "object"}, {"additionalProperties", ref("material")}};
   if (spec.name == "objects") return {{"type", "array"}, {"items", ref("object")}};
+  if (spec.name == "terms")
+    return {{"type", "array"},
+            {"minItems", 1},
+            {"uniqueItems", true},
+            {"items",
+             {{"type", "string"},
+              {"pattern", "^(emission|globalAmbient|ambient|diffuse|specular|light:(0|[1-9][0-9]*))$"}}}};
   return ref(spec.name);  // camera, lightModel
 }
 

@@ -83,7 +83,8 @@ TriangleMesh::TriangleMesh(const Shape& shape, const glm::dmat3& normal_matrix)
     const glm::dvec3 area = glm::cross(edge1, edge2);
     // No area, no fragments (GL draws nothing), and no facing to decide.
     if (!(glm::dot(area, area) > 0)) continue;
-    triangles_.push_back({a, edge1, edge2, normal(ia), normal(ib), normal(ic)});
+    triangles_.push_back(
+        {a, edge1, edge2, normal(ia), normal(ib), normal(ic), static_cast<std::uint32_t>(i / 3)});
   }
   if (!triangles_.empty()) build(0, static_cast<std::uint32_t>(triangles_.size()), 0);
 }
@@ -172,6 +173,9 @@ std::optional<Hit> TriangleMesh::intersect(const Ray& ray) const {
       (1 - best_u - best_v) * best->normal_a + best_u * best->normal_b + best_v * best->normal_c;
   const glm::dvec3 winding = glm::cross(best->edge1, best->edge2);
   hit.facing_normal = reversed_winding_ ? -winding : winding;
+  hit.triangle = best->index;
+  hit.u = best_u;
+  hit.v = best_v;
   return hit;
 }
 

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "api/lighting.h"
+#include "api/terms.h"
 #include "api/triangle_count.h"
 #include "renderer/cpus.h"
 #include "renderer/reference_shapes.h"
@@ -142,13 +143,20 @@ std::optional<SceneHit> intersect_object(const PreparedObject& object, const Ray
   return out;
 }
 
-// One sub-sample's colour: the nearest hit lit, or the background.
-glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
+std::optional<SceneHit> nearest_hit(const SceneSetup& setup, const Ray& eye) {
   std::optional<SceneHit> nearest;
   for (const PreparedObject& object : setup.objects) {
     std::optional<SceneHit> hit = intersect_object(object, eye);
     if (hit && (!nearest || hit->t < nearest->t)) nearest = std::move(hit);  // GL_LESS
   }
+  return nearest;
+}
+
+// One sub-sample's colour: the nearest hit lit, or the background. With a
+// sample, what was hit and every term of the equation there are written
+// into it (trace_reference_sample(): the same code as the image's).
+glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye, ReferenceSample* sample = nullptr) {
+  const std::optional<SceneHit> nearest = nearest_hit(setup, eye);
   if (!nearest) return setup.background;
   const PreparedObject& object = *nearest->object;
   const glm::dvec3 normal_eye = rescaled(object.normal_matrix * rescaled(nearest->hit.normal));
@@ -160,7 +168,16 @@ glm::dvec4 shade_ray(const SceneSetup& setup, const Ray& eye) {
       back && two_side ? object.object->back_material : object.object->material;
   const LitColor lit =
       light_point(setup.scene.light_model, setup.lights, material, nearest->position_eye,
-                  back && two_side ? -normal_eye : normal_eye);
+                  back && two_side ? -normal_eye : normal_eye, sample ? &sample->report : nullptr);
+  if (sample) {
+    sample->hit = true;
+    sample->object = static_cast<int>(object.object - setup.scene.objects.data());
+    sample->back = back;
+    sample->back_material = back && two_side;
+    sample->position_eye = nearest->position_eye;
+    sample->position_object = nearest->hit.position;
+    sample->lit = lit;
+  }
   return lit.sum();
 }
 
@@ -222,7 +239,19 @@ ReferenceCost estimate_reference_cost(const Scene& scene, int supersample) {
   return cost;
 }
 
+ReferenceSample trace_reference_sample(const Scene& scene, double window_x, double window_y) {
+  const SceneSetup setup = prepare(scene);
+  ReferenceSample sample;
+  const Ray ray = eye_ray(setup, window_x, window_y);
+  sample.ray_origin = ray.origin;
+  sample.ray_direction = ray.direction;
+  sample.color = shade_ray(setup, ray, &sample);
+  return sample;
+}
+
 Image render_reference(const Scene& scene, const ReferenceOptions& options) {
+  // Only the chosen terms (api/terms.h): the scene with the others' colours zero.
+  if (!scene.terms.empty()) return render_reference(select_terms(scene), options);
   assert(options.supersample >= 1 && "glint::render_reference(): supersample must be >= 1");
   assert(scene.width >= 1 && scene.height >= 1 && "glint::render_reference(): empty image");
   const SceneSetup setup = prepare(scene);

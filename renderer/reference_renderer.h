@@ -34,6 +34,7 @@
 // deadline, checked before every pixel.
 #pragma once
 
+#include "api/lighting.h"
 #include "api/scene.h"
 #include "renderer/clock.h"
 #include "renderer/error.h"
@@ -66,6 +67,26 @@ struct ReferenceCost {
   double units() const { return rays * per_ray + setup; }
 };
 ReferenceCost estimate_reference_cost(const Scene& scene, int supersample = ReferenceOptions{}.supersample);
+
+// One ray of the reference renderer, with what it hit and the equation's
+// terms there (POST /v1/explain, renderer/explain.h): the very code that
+// shades the image's rays, asked to report.
+struct ReferenceSample {
+  glm::dvec3 ray_origin{0}, ray_direction{0};  // eye space, near plane to far plane
+  bool hit = false;
+  int object = -1;             // index in scene.objects
+  bool back = false;           // seen from its back (window-space winding)
+  bool back_material = false;  // back and lightModel.twoSide: backMaterial and −n
+  glm::dvec3 position_eye{0}, position_object{0};
+  LightingReport report;  // report.normal is n as lit
+  LitColor lit;
+  glm::dvec4 color{0};  // lit.sum(), or the background
+};
+
+// The ray through window position (x, y) (window rows run bottom up; pixel
+// (px, py) of the image has its centre at (px + 0.5, H - py - 0.5)) of a
+// validated scene whose terms are all drawn (select_terms() first).
+ReferenceSample trace_reference_sample(const Scene& scene, double window_x, double window_y);
 
 // Renders a validated scene. Throws DeadlineExceeded at options.deadline.
 Image render_reference(const Scene& scene, const ReferenceOptions& options = {});

@@ -32,6 +32,11 @@ struct Hit {
   // winding's (b - a) x (c - a), for the teapot its reverse (see
   // reference_mesh.cpp).
   glm::dvec3 facing_normal{0};
+  // Triangle shapes: which triangle of tessellate(shape) (its index in
+  // MeshData::indices / 3) and the hit's barycentric weights of its second
+  // and third vertices; -1 for analytic shapes.
+  std::int64_t triangle = -1;
+  double u = 0, v = 0;
 };
 
 // The analytic shapes: sphere, square, disk, cylinder, cone, torus.
@@ -61,6 +66,7 @@ class TriangleMesh {
   struct Triangle {
     glm::dvec3 a, edge1, edge2;  // a, b - a, c - a
     glm::dvec3 normal_a, normal_b, normal_c;
+    std::uint32_t index;  // in tessellate(shape)'s triangle list
   };
   struct Node {
     glm::dvec3 lo, hi;    // bounds

@@ -7,6 +7,7 @@
 #include "api/lighting.h"
 #include "api/parse.h"
 #include "api/presets.h"
+#include "api/terms.h"
 #include "renderer/clock.h"
 #include "renderer/egl_context.h"
 #include "renderer/error.h"
@@ -306,6 +307,10 @@ Limits Renderer::gl_limits() const {
 }
 
 Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point deadline) {
+  // Only the chosen terms (api/terms.h): the scene with the others' colours
+  // zero, so the shader's products (and the reference's light_point()) hold
+  // just those contributions.
+  if (!scene.terms.empty()) return render(select_terms(scene), stats, deadline);
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};

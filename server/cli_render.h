@@ -8,6 +8,10 @@ namespace glint {
 //              [--egl surfaceless|device|auto]
 int run_render_command(int argc, char** argv);
 
+// glint explain [scene.json | -] [--preset NAME] --at X,Y [--json]: every term of the
+// lighting equation at one pixel (server/cli_explain.cpp).
+int run_explain_command(int argc, char** argv);
+
 // glint presets: each preset's name, title and description.
 int run_presets_command(int argc, char** argv);
 

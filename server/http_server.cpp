@@ -406,6 +406,7 @@ void HttpServer::install_hooks() {
 void HttpServer::install_routes() {
   install_render_routes(router_, service_);
   install_compare_routes(router_, service_);
+  install_explain_routes(router_, service_);
   install_info_routes(router_, service_);
   install_static_routes(router_, service_);
 }

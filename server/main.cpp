@@ -15,6 +15,7 @@ constexpr const char* kUsage =
     "usage: glint <command> [options]\n\n"
     "commands:\n"
     "  render   render a scene file (or a preset) to an image\n"
+    "  explain  every term of the lighting equation at one pixel of a scene\n"
     "  presets  list the presets (the lecture's demos)\n"
     "  info     print the EGL platform, GL strings and limits\n"
     "  serve    run the HTTP/JSON rendering service\n\n"
@@ -26,6 +27,7 @@ int main(int argc, char** argv) {
   std::string_view command = argc > 1 ? argv[1] : "";
   // Each command gets the whole argv: its options start at argv[2].
   if (command == "render") return glint::run_render_command(argc, argv);
+  if (command == "explain") return glint::run_explain_command(argc, argv);
   if (command == "presets") return glint::run_presets_command(argc, argv);
   if (command == "info") return glint::run_info_command(argc, argv);
   if (command == "serve") return glint::run_serve_command(argc, argv);

@@ -8,6 +8,7 @@ namespace {
 const RouteSpec kRoutes[] = {
     {"/v1/render", "/v1/render", "GET, HEAD, POST, OPTIONS", true},
     {"/v1/compare", "/v1/compare", "POST, OPTIONS", true},
+    {"/v1/explain", "/v1/explain", "POST, OPTIONS", true},
     {"/v1/presets", "/v1/presets", "GET, HEAD, OPTIONS"},
     {"/v1/presets/{name}", "/v1/presets/([^/]+)", "GET, HEAD, OPTIONS"},
     {"/v1/info", "/v1/info", "GET, HEAD, OPTIONS"},

@@ -24,6 +24,7 @@ bool route_allows(const RouteSpec& route, std::string_view method);
 
 void install_render_routes(httplib::Server& server, Service& service);
 void install_compare_routes(httplib::Server& server, Service& service);
+void install_explain_routes(httplib::Server& server, Service& service);
 void install_info_routes(httplib::Server& server, Service& service);
 void install_static_routes(httplib::Server& server, Service& service);
 
