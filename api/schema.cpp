@@ -161,6 +161,7 @@ json scene_custom(const FieldSpec& spec) {
     return {{"type", "array"},
             {"minItems", 1},
             {"uniqueItems", true},
+            {"default", {"emission", "globalAmbient", "ambient", "diffuse", "specular"}},
             {"items",
              {{"type", "string"},
               {"pattern", "^(emission|globalAmbient|ambient|diffuse|specular|light:(0|[1-9][0-9]*))$"}}}};

@@ -20,7 +20,9 @@ void zero_rgb(Color& c) { c = Color(0, 0, 0, c.a); }
 std::optional<int> light_term_index(std::string_view name) {
   if (!name.starts_with(kLightPrefix)) return std::nullopt;
   const std::string_view digits = name.substr(kLightPrefix.size());
-  if (digits.empty() || digits.size() > 3 || (digits.size() > 1 && digits[0] == '0')) return std::nullopt;
+  if (digits.empty() || digits.size() > 3 || (digits.size() > 1 && digits[0] == '0') ||
+      digits.find_first_not_of("0123456789") != std::string_view::npos)
+    return std::nullopt;
   int n = 0;
   const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), n);
   if (error != std::errc() || end != digits.data() + digits.size()) return std::nullopt;

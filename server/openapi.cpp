@@ -1,7 +1,10 @@
 #include "server/openapi.h"
 
+#include "api/parse.h"
 #include "api/presets.h"
 #include "api/schema.h"
+#include "renderer/explain.h"
+#include "server/explain_json.h"
 #include "server/version.h"
 
 namespace glint {
@@ -62,6 +65,18 @@ Json comparison_example() {
     "fractionOver1": 0.08, "fractionOver2": 0.07, "fractionOver8": 0.05,
     "worstPixel": {"x": 70, "y": 37, "a": [255, 210, 190, 255], "b": [204, 114, 81, 255]},
     "a": {"triangles": 960}, "b": {"triangles": 960}})");
+}
+
+// POST /v1/explain: the example sphere's pixel (70, 40), on the highlight's edge.
+Json explain_request_example() { return {{"scene", example_scene()}, {"x", 70}, {"y", 40}}; }
+
+// The answer's example is computed by the code that answers (without the GL
+// image's part, which needs a render worker): it cannot drift from it.
+Json explain_answer_example() {
+  const Json request = explain_request_example();
+  const ParseResult parsed = parse_scene(nlohmann::json::parse(request["scene"].dump()));
+  if (!parsed.ok()) return nullptr;
+  return explain_json(*parsed.scene, explain_pixel(*parsed.scene, request["x"], request["y"]), std::nullopt);
 }
 
 Json image_responses() {
@@ -133,6 +148,33 @@ Json paths() {
                                    "a scene's; size_mismatch: the sizes differ (pointer /b/width or "
                                    "/b/height); channel_mismatch: the images decode to different channel "
                                    "counts (pointer /b/format)")},
+          {"500", problem_response("an internal fault, such as a render worker crash")},
+          {"503", response_ref("Unavailable")}}}}}};
+  paths["/v1/explain"] = {
+      {"post",
+       {{"operationId", "explainPixel"},
+        {"summary", "Every term of the lighting equation at one pixel, and the GL image's value there"},
+        {"description",
+         "x, y: the pixel, 0,0 at the top left (as in the image). The ray through the pixel centre is traced by "
+         "the reference renderer in double precision: what it hits (object, face), the eye-space point, normal "
+         "and viewer vector, the emission and global ambient, and per enabled light its L, distance, "
+         "attenuation, spot factor, n·L, half vector (or r), the specular gate and its ambient, diffuse and "
+         "specular RGB; the sum before and after clamping. `gl`: the tessellated triangle GL draws there, its "
+         "vertices lit as the vertex shader lights them, and the colour the shade model predicts from them. "
+         "`image`: the 8-bit value of the scene's GL image (rendered as /v1/render would, 8-bit PNG, through "
+         "the worker pool or the cache) and `difference` explained. With `terms` only those are drawn and "
+         "reported. docs/EXPLAIN.md."},
+        {"requestBody", {{"required", true},
+                         {"content", {{"application/json", {{"schema", ref("ExplainRequest")},
+                                                            {"example", explain_request_example()}}}}}}},
+        {"responses",
+         {{"200", json_response("the breakdown", {{"type", "object"}}, explain_answer_example())},
+          {"400", problem_response("malformed JSON (with line and column)")},
+          {"413", problem_response("the body is over --max-body")},
+          {"415", problem_response("the body is not application/json")},
+          {"422", problem_response("invalid_scene: the scene breaks the contract (pointers under /scene), x or y "
+                                   "missing, not an integer, or outside the image (out_of_range at /x or /y); "
+                                   "too_costly: over --max-reference-cost")},
           {"500", problem_response("an internal fault, such as a render worker crash")},
           {"503", response_ref("Unavailable")}}}}}};
   paths["/v1/presets"] = get_operation(
@@ -245,6 +287,14 @@ Json openapi_document(const Limits& limits, std::int64_t max_body) {
   document["components"]["schemas"]["Scene"] = Json::parse(scene_json_schema(limits).dump());
   document["components"]["schemas"]["Problem"] = problem_schema();
   compare_schemas(document["components"]["schemas"]);
+  document["components"]["schemas"]["ExplainRequest"] = {
+      {"type", "object"},
+      {"required", {"scene", "x", "y"}},
+      {"additionalProperties", false},
+      {"properties",
+       {{"scene", ref("Scene")},
+        {"x", {{"type", "integer"}, {"minimum", 0}, {"description", "column, 0 at the left; below the scene's width"}}},
+        {"y", {{"type", "integer"}, {"minimum", 0}, {"description", "row, 0 at the top; below the scene's height"}}}}}};
   document["components"]["schemas"]["PresetInfo"] = {
       {"type", "object"},
       {"properties", {{"name", {{"type", "string"}}}, {"title", {{"type", "string"}}},
