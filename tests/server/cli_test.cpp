@@ -10,6 +10,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <thread>
 #include <vector>
@@ -164,6 +165,36 @@ TEST(Cli, PresetsListsEveryPresetWithItsDescription) {
     EXPECT_NE(r.out.find(preset["description"].get<std::string>()), std::string::npos) << name;
   }
   EXPECT_GT(count, 5);
+}
+
+}  // namespace
+}  // namespace glint::test
+
+namespace glint::test {
+namespace {
+
+TEST(Cli, ExplainPrintsTheTermsAtAPixel) {
+  const std::string scene = temp_path("explain.json");
+  std::ofstream(scene) << R"({"width": 32, "height": 32, "lights": [{"position": [0, 0, 3, 1],
+    "linearAttenuation": 0.5}], "objects": [{"shape": "sphere", "material": {"specular": 1, "shininess": 0}}]})";
+  CliResult table = run_glint({"explain", scene, "--at", "16,16"});
+  EXPECT_EQ(table.exit_code, 0) << table.err;
+  for (const char* text : {"object 0 (sphere)", "light 0 (point)", "att ", "emission", "global ambient",
+                           "diffuse", "specular", "GL image rgba8", "c_pri (before clamp)"})
+    EXPECT_NE(table.out.find(text), std::string::npos) << text << " in\n" << table.out;
+  CliResult json = run_glint({"explain", scene, "--at", "16,16", "--json"});
+  EXPECT_EQ(json.exit_code, 0) << json.err;
+  const nlohmann::json answer = nlohmann::json::parse(json.out, nullptr, false);
+  ASSERT_TRUE(answer.is_object()) << json.out;
+  EXPECT_EQ(answer["lights"][0]["specularPower"], 1);  // shininess 0, the gate open
+  EXPECT_EQ(answer["x"], 16);
+  CliResult outside = run_glint({"explain", scene, "--at", "32,0"});
+  EXPECT_EQ(outside.exit_code, 1);
+  EXPECT_NE(outside.err.find("inside the 32x32 image"), std::string::npos) << outside.err;
+  CliResult bad = run_glint({"explain", scene, "--at", "3"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("X,Y"), std::string::npos) << bad.err;
+  std::filesystem::remove(scene);
 }
 
 }  // namespace
