@@ -17,12 +17,14 @@ import { showPresetInfo } from './preset-info.js';
 import { UrlState, fragmentFor, readLocation } from './url-state.js';
 import { drawObjectLabels } from './object-labels.js';
 import { plural } from './words.js';
+import { ExplainPanel } from './explain-panel.js';
 
 const kFirstPreset = 'sphere';
 const kOrbitRadPerImage = Math.PI;   // dragging across the whole image turns the eye half way round
 const kKeyStepRad = (5 * Math.PI) / 180;
 const kWheelZoomPerPixel = 0.0015;
 const kKeyZoom = 0.9;
+const kClickSlopPx = 4;  // a press that moves less is a click (explain the pixel), not a drag
 
 const $ = (selector) => document.querySelector(selector);
 
@@ -54,6 +56,13 @@ class App {
       bodyText: () => this.body(),
       applyText: (text) => this.applyText(text),
       origin: location.origin,
+    });
+    this.explain = new ExplainPanel($('#explain-panel'), {
+      scene: () => this.current?.scene,
+      camera: (scene) => this.camera(scene),
+      size: (scene) => this.size(scene),
+      terms: () => this.scene.terms,
+      setTerms: (terms) => { if (terms) setAt(this.scene, '/terms', terms); else removeAt(this.scene, '/terms'); this.changed(); },
     });
     this.compare = new ComparePanel($('#compare-panel'), {
       currentScene: () => clone(this.scene),
@@ -230,6 +239,7 @@ class App {
     }
     if (old) setTimeout(() => URL.revokeObjectURL(old), 0);
     this.showStats(result);
+    this.explain.syncTerms();
     this.compare.update();
     this.json.rendered(result.body, null);
     this.drawOverlay();
@@ -300,6 +310,7 @@ class App {
     const show = $('#show-lights').checked && !image.hidden && scene !== undefined;
     canvas.hidden = !show;
     if (!scene) return;
+    this.explain.drawVectors($('#explain-vectors'), { width: image.clientWidth || this.size(scene).width, height: image.clientHeight || this.size(scene).height });
     const { width, height } = this.size(scene);
     try {
       drawObjectLabels($('#labels'), { scene, camera: this.camera(scene), width, height,
@@ -333,18 +344,31 @@ class App {
     stage.addEventListener('pointerdown', (e) => {
       if (e.button !== 0) return;
       stage.setPointerCapture(e.pointerId);
-      drag = { x: e.clientX, y: e.clientY, camera: this.camera() };
+      drag = { x: e.clientX, y: e.clientY, camera: this.camera(), moved: 0 };
       e.preventDefault();
     });
     stage.addEventListener('pointermove', (e) => {
       if (!drag) return;
+      drag.moved = Math.max(drag.moved, Math.hypot(e.clientX - drag.x, e.clientY - drag.y));
+      if (drag.moved < kClickSlopPx) return;  // not yet a drag: may be a click
       const rect = stage.getBoundingClientRect();
       const yaw = (-(e.clientX - drag.x) / rect.width) * kOrbitRadPerImage;
       const pitch = ((e.clientY - drag.y) / rect.height) * kOrbitRadPerImage;
       apply({ eye: orbit(drag.camera, yaw, pitch) });
     });
     const end = () => { drag = null; };
-    stage.addEventListener('pointerup', end);
+    stage.addEventListener('pointerup', (e) => {
+      // A click (no drag) explains the pixel under it.
+      if (drag && drag.moved < kClickSlopPx && this.current?.scene && !$('#image').hidden) {
+        const rect = $('#image').getBoundingClientRect();
+        const { width, height } = this.size(this.current.scene);
+        const x = Math.floor(((e.clientX - rect.left) / rect.width) * width);
+        const y = Math.floor(((e.clientY - rect.top) / rect.height) * height);
+        if (x >= 0 && y >= 0 && x < width && y < height)
+          this.explain.explainAt(x, y).then(() => this.drawOverlay()).catch((error) => console.warn('explain:', error));
+      }
+      end();
+    });
     stage.addEventListener('pointercancel', end);
     stage.addEventListener('wheel', (e) => {
       e.preventDefault();
