@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 
 #include "api/terms.h"
@@ -86,6 +87,8 @@ TEST(TermsRender, DisjointTermImagesAddUpToTheFullImageOnGl) {
         EXPECT_LE(exr.max, 1e-5) << "shade " << static_cast<int>(shade) << " separate " << separate;
         const SumError png = sum_error(scene, ImageFormat::png, gl_render);
         EXPECT_LE(png.max, 3) << "shade " << static_cast<int>(shade) << " separate " << separate;
+        std::printf("terms: shade %d separate %d twoSide %d: EXR max %.3g, PNG max %g levels\n",
+                    static_cast<int>(shade), separate, two_side, exr.max, png.max);
       }
 }
 
