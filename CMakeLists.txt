@@ -17,6 +17,7 @@ pkg_check_modules(DEFLATE REQUIRED IMPORTED_TARGET libdeflate)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
 find_package(OpenSSL REQUIRED)  # libcrypto: SHA-256 (renderer/sha256.h)
+find_package(assimp CONFIG REQUIRED)  # model files (renderer/model_import.h): libassimp-dev 5.2
 
 # Warnings on the project's own targets; errors only where a developer or CI
 # asks (the dev preset, ./setup.sh test): a packager's build with another

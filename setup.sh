@@ -15,10 +15,12 @@ PACKAGES=(
   libcpp-httplib-dev nlohmann-json3-dev libglm-dev libopenimageio-dev
   libegl-dev libgl-dev libegl-mesa0 libgl1-mesa-dri libglu1-mesa-dev freeglut3-dev
   libgtest-dev libgmock-dev libbenchmark-dev libdeflate-dev libssl-dev
+  libassimp-dev
 )
 # procps: pgrep, for the scale-out test; clang and libclang-rt-14-dev: the
 # asan stage's ASan + UBSan build and its libFuzzer targets (Debian's clang 14).
-TEST_PACKAGES=(curl chromium nginx python3 procps clang libclang-rt-14-dev)
+# assimp-testmodels: real model files for the model import tests (docs/MODELS.md).
+TEST_PACKAGES=(curl chromium nginx python3 procps clang libclang-rt-14-dev assimp-testmodels)
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is
 # installed (a newer Node with its own npm conflicts with Debian's npm).
 command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)

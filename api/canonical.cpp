@@ -51,6 +51,7 @@ void add_shape(json& out, const Shape& shape) {
   // parse back (and does not mean "absent").
   if (shape.kind == ShapeKind::mesh && shape.normals.empty()) out.erase("normals");
   if (shape.kind == ShapeKind::mesh && shape.indices.empty()) out.erase("indices");
+  if (shape.kind == ShapeKind::model) out["model"] = shape.model;  // custom: hand-written
 }
 
 json step_json(const TransformStep& step) {
@@ -197,6 +198,8 @@ void put_object(std::string& out, const Scene& scene, const Object& object) {
   text.member("shape", [&](std::string& o) { put(o, object.shape.kind); });
   if (object.shape.kind == ShapeKind::mesh && object.shape.normals.empty()) text.erase("normals");
   if (object.shape.kind == ShapeKind::mesh && object.shape.indices.empty()) text.erase("indices");
+  if (object.shape.kind == ShapeKind::model)  // the id: validated, so valid UTF-8
+    text.member("model", [&](std::string& o) { o += nlohmann::json(object.shape.model).dump(); });
   if (is_automatic(scene, object))
     for (const std::string_view name : auto_parameters(object.shape.kind)) text.erase(name);
   text.member("transform", [&](std::string& o) {

@@ -9,6 +9,8 @@
 
 namespace glint {
 
+class ModelCatalog;  // api/model_catalog.h
+
 inline constexpr int kMaxLights = 8;  // GL_MAX_LIGHTS in OpenGL 2.1
 inline constexpr double kMaxShininess = 128;
 inline constexpr double kMaxSpotExponent = 128;
@@ -42,6 +44,9 @@ struct Limits {
   // validator, canonical form and mesh cache, whatever its triangle count.
   std::int64_t max_objects = 10'000;
   int default_png_compression = 1;  // what an absent pngCompression means on this server
+  // Where a model shape's id is looked up (its triangle count, for the limit);
+  // null: every model is unknown_model. Not owned; outlives the parse.
+  const ModelCatalog* models = nullptr;
 };
 
 }  // namespace glint

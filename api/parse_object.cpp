@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "api/detail.h"
+#include "api/model_catalog.h"
 #include "api/parse_internal.h"
 
 namespace glint::parsing {
@@ -115,6 +116,23 @@ void check_mesh(Context& ctx, const std::string& pointer,
                    std::to_string(count));
 }
 
+// A model names a file in the catalog (Limits::models): its triangles are
+// the catalog's count, so the triangle limit sees them before any work.
+template <class J>
+void read_model_id(Context& ctx, const std::string& pointer, const J& value, Shape& shape) {
+  if (!value.is_string()) return report_wrong_type(ctx, pointer, "string (a model id)", value);
+  const std::string& id = value.template get_ref<const std::string&>();
+  const ModelCatalog* catalog = ctx.limits().models;
+  const std::optional<ModelInfo> info = catalog != nullptr && !id.empty() ? catalog->find(id) : std::nullopt;
+  if (!info)
+    return ctx.report(pointer, "unknown_model",
+                      "expected the id of a stored model (upload the file first: POST /v1/models "
+                      "with the file as the body answers its id; the CLI: --model NAME=FILE), got " +
+                          json_quoted(id));
+  shape.model = id;
+  shape.model_triangles = info->triangles;
+}
+
 template <class J>
 std::optional<ShapeKind> read_shape_kind(Context& ctx, const std::string& pointer, const J& value) {
   int index = 0;
@@ -153,6 +171,9 @@ void check_shape(Context& ctx, const std::string& pointer,
                  const std::vector<std::string_view>& present, const Shape& shape) {
   if (shape.kind == ShapeKind::disk) check_disk(ctx, pointer, shape);
   if (shape.kind == ShapeKind::mesh) check_mesh(ctx, pointer, present, shape);
+  if (shape.kind == ShapeKind::model && !contains(present, "model"))
+    ctx.report(child(pointer, "model"), "missing_field",
+               "expected model (required for a model): the id POST /v1/models answered, got nothing");
 }
 
 // The upper 3x3 must be invertible, or normals have no inverse transpose. The
@@ -257,7 +278,10 @@ struct ObjectReader {
         read_common(*field, item.value(), item_pointer);
       } else if (const Field<Shape>* parameter = find_field(parameters, item.key())) {
         present.push_back(parameter->spec.name);
-        read_member(ctx, item_pointer, *parameter, item.value(), object.shape);
+        if (parameter->spec.custom)  // the model's id, the one custom shape parameter
+          read_model_id(ctx, item_pointer, item.value(), object.shape);
+        else
+          read_member(ctx, item_pointer, *parameter, item.value(), object.shape);
       } else if (kind || !is_any_shape_parameter(item.key())) {
         report_unknown_field(ctx, item_pointer, item.key(), object_keys(kind));
       }

@@ -21,7 +21,8 @@ constexpr std::string_view kDetailNames[] = {"fixed", "auto"};
 constexpr std::string_view kObjectDetailNames[] = {"scene", "fixed", "auto"};
 constexpr std::string_view kShapeKindNames[] = {
     "sphere", "cube",        "cone",       "cylinder",     "torus",       "disk", "square",
-    "teapot", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"};
+    "teapot", "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh",
+    "model"};
 
 constexpr double kMaxTess = kMaxTessellation;
 
@@ -304,6 +305,18 @@ constexpr Field<Shape> kMesh[] = {
      &Shape::indices},
 };
 
+// The model's id is hand-read (api/parse_object.cpp: a string looked up in
+// Limits::models), so it is custom; fit is a plain boolean.
+constexpr Field<Shape> kModel[] = {
+    {{.name = "model", .type = T::string,
+      .description = "required: the id POST /v1/models gave (\"sha256:<64 hex>\"; the CLI: a "
+                     "--model NAME)", .custom = true}},
+    {{.name = "fit", .type = T::boolean,
+      .description = "centre the model's bounds at the origin and scale them into the unit "
+                     "sphere (before the transform); false: the file's own coordinates"},
+     &Shape::fit},
+};
+
 constexpr ShapeSpec kShapeSpecs[] = {
     {ShapeKind::sphere, "glutSolidSphere"},   {ShapeKind::cube, "glutSolidCube"},
     {ShapeKind::cone, "glutSolidCone"},       {ShapeKind::cylinder, "gluCylinder with caps"},
@@ -314,6 +327,7 @@ constexpr ShapeSpec kShapeSpecs[] = {
     {ShapeKind::dodecahedron, "glutSolidDodecahedron"},
     {ShapeKind::icosahedron, "glutSolidIcosahedron"},
     {ShapeKind::mesh, "your own triangles"},
+    {ShapeKind::model, "an uploaded OBJ, PLY, STL, OFF or glTF 2 file (docs/MODELS.md)"},
 };
 
 constexpr TransformStepSpec kStepSpecs[] = {
@@ -368,6 +382,7 @@ std::span<const Field<Shape>> shape_fields(ShapeKind kind) {
     case ShapeKind::square: return kSquare;
     case ShapeKind::teapot: return kTeapot;
     case ShapeKind::mesh: return kMesh;
+    case ShapeKind::model: return kModel;
     case ShapeKind::tetrahedron:
     case ShapeKind::octahedron:
     case ShapeKind::dodecahedron:

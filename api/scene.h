@@ -89,7 +89,7 @@ struct Material {
 
 enum class ShapeKind {
   sphere, cube, cone, cylinder, torus, disk, square, teapot,
-  tetrahedron, octahedron, dodecahedron, icosahedron, mesh
+  tetrahedron, octahedron, dodecahedron, icosahedron, mesh, model
 };
 
 // Every shape's parameters in one struct; the parser fills the defaults of
@@ -112,6 +112,12 @@ struct Shape {
   // indices empty (consecutive triples) or triangles.
   std::vector<double> positions, normals;
   std::vector<std::uint32_t> indices;
+  // model: a stored file's id (docs/MODELS.md); fit scales it into the unit
+  // sphere about the origin. model_triangles is the catalog's count, filled
+  // by the validator (not part of the JSON).
+  std::string model;
+  bool fit = true;
+  std::int64_t model_triangles = 0;
 
   friend bool operator==(const Shape&, const Shape&) = default;
 };

@@ -98,6 +98,12 @@ json object_schema(std::span<const Field<T>> fields, const T& defaults, const Li
 
 json color_only(const FieldSpec&) { return ref("color"); }
 
+// A shape's custom parameters: the model id, or a colour.
+json shape_custom(const FieldSpec& spec) {
+  if (spec.name == "model") return {{"type", "string"}, {"minLength", 1}};
+  return ref("color");
+}
+
 json material_ref() {
   return {
       {"oneOf", {ref("material"), {{"type", "string"}, {"description", "a name in /materials"}}}}};
@@ -131,11 +137,13 @@ json object_schema_of(const ShapeSpec& spec, const Limits& limits, const json& c
   const std::string name = parsing::value_json(spec.kind).get<std::string>();
   json schema = common;
   const json parameters = object_schema<Shape>(shape_fields(spec.kind), default_shape(spec.kind),
-                                               limits, color_only)["properties"];
+                                               limits, shape_custom)["properties"];
   schema["properties"].update(parameters);
   schema["properties"]["shape"]["const"] = name;
   schema["properties"]["shape"].erase("enum");
-  schema["required"] = spec.kind == ShapeKind::mesh ? json{"shape", "positions"} : json{"shape"};
+  schema["required"] = spec.kind == ShapeKind::mesh    ? json{"shape", "positions"}
+                       : spec.kind == ShapeKind::model ? json{"shape", "model"}
+                                                       : json{"shape"};
   schema["description"] = "a " + name + ", like " + std::string(spec.like);
   return schema;
 }
@@ -185,7 +193,8 @@ class TableWriter {
            const T* others = nullptr, const char* shape_type = nullptr) {
     for (const Field<T>& field : fields) {
       const FieldSpec& spec = field.spec;
-      if (spec.custom && spec.type != ValueType::color && spec.name != "shape") continue;
+      if (spec.custom && spec.type != ValueType::color && spec.name != "shape" && spec.name != "model")
+        continue;
       json row = row_for(prefix + std::string(spec.name), spec);
       if (has_default(spec)) row["default"] = parsing::member_json(field, defaults);
       if (others != nullptr && has_default(spec) &&

@@ -68,6 +68,8 @@ std::int64_t triangle_count(const Shape& shape) {
     case ShapeKind::mesh:
       return shape.indices.empty() ? static_cast<Count>(shape.positions.size() / 9)
                                    : static_cast<Count>(shape.indices.size() / 3);
+    case ShapeKind::model:
+      return shape.model_triangles;  // the catalog's count (api/model_catalog.h)
   }
   return 0;
 }

@@ -17,7 +17,7 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config ca-certificates \
       libcpp-httplib-dev nlohmann-json3-dev libglm-dev libopenimageio-dev \
-      libegl-dev libgl-dev libdeflate-dev \
+      libegl-dev libgl-dev libdeflate-dev libassimp-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 # Only what the build reads (docker/Dockerfile.dockerignore lets no more in).
@@ -47,6 +47,7 @@ CMD ["/bin/sh", "-c", "mkdir -p /tmp/nginx && exec nginx -p /tmp/nginx/ -c /etc/
 FROM ${DEBIAN} AS runtime
 # Each is what `ldd glint` or Mesa's EGL loader needs at run time, no more:
 #   libcpp-httplib0.11 libopenimageio2.4 libdeflate0  glint's own NEEDED libraries
+#   libassimp5                                        (model import, docs/MODELS.md)
 #   libegl1 libopengl0 libglvnd0                      GLVND: libEGL, libOpenGL, libGLdispatch
 #   libegl-mesa0 libgl1-mesa-dri                      Mesa's EGL vendor and llvmpipe
 #                                                     (swrast_dri.so), dlopened; on NVIDIA
@@ -55,7 +56,7 @@ FROM ${DEBIAN} AS runtime
 #   curl                                              HEALTHCHECK
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libcpp-httplib0.11 libopenimageio2.4 libdeflate0 \
+      libcpp-httplib0.11 libopenimageio2.4 libdeflate0 libassimp5 \
       libegl1 libopengl0 libglvnd0 libegl-mesa0 libgl1-mesa-dri \
       curl \
  && rm -rf /var/lib/apt/lists/* \

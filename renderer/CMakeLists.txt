@@ -12,5 +12,5 @@ file(GLOB GLINT_RENDERER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 list(REMOVE_ITEM GLINT_RENDERER_SOURCES ${GLINT_SHAPES_SOURCES})
 add_library(glint_renderer STATIC ${GLINT_RENDERER_SOURCES}
   ${CMAKE_CURRENT_BINARY_DIR}/embedded_shaders.cpp)
-target_link_libraries(glint_renderer PUBLIC glint_api glint_shapes PRIVATE OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO PkgConfig::DEFLATE OpenSSL::Crypto Threads::Threads)
+target_link_libraries(glint_renderer PUBLIC glint_api glint_shapes PRIVATE OpenGL::EGL OpenGL::OpenGL PkgConfig::OIIO PkgConfig::DEFLATE OpenSSL::Crypto Threads::Threads assimp::assimp)
 target_compile_options(glint_renderer PRIVATE ${GLINT_WARNINGS})

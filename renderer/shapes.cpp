@@ -197,6 +197,9 @@ MeshData tessellate(const Shape& shape) {
       break;
     case ShapeKind::mesh:
       break;  // handled above
+    case ShapeKind::model:
+      assert(!"glint::tessellate(): a model is drawn as the mesh it is (with_model_meshes)");
+      break;
   }
   return mesh;
 }

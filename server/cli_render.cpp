@@ -16,6 +16,7 @@
 #include "api/presets.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
+#include "server/cli_models.h"
 
 namespace glint {
 namespace {
@@ -30,16 +31,19 @@ struct RenderArgs {
   bool print_scene = false;            // print the scene JSON instead of rendering
   EglPlatform platform = EglPlatform::automatic;
   bool json = false;  // info only
+  std::vector<std::pair<std::string, std::string>> models;  // --model NAME=FILE
 };
 
 constexpr const char* kRenderUsage =
     "usage: glint render [SCENE.json | -] [--preset NAME] [-o OUT] [--format png|png16|exr]\n"
     "                    [--width N] [--height N] [--png-compression 0-9] [--print-scene]\n"
-    "                    [--egl auto|surfaceless|device]\n"
+    "                    [--egl auto|surfaceless|device] [--model NAME=FILE ...]\n"
     "Renders a scene (the JSON contract of docs/SCENE.md) to an image. OUT '-' is stdout\n"
     "(refused on a terminal); OUT's extension picks the format when --format is absent\n"
     "(.exr: exr). --print-scene prints the scene JSON (a preset's, to edit) with the\n"
-    "overrides applied, and renders nothing. glint presets lists the presets.\n";
+    "overrides applied, and renders nothing. glint presets lists the presets.\n"
+    "--model NAME=FILE imports a model file (docs/MODELS.md) that the scene names\n"
+    "{\"shape\": \"model\", \"model\": \"NAME\"}; an id from glint models add works too.\n";
 
 constexpr const char* kInfoUsage = "usage: glint info [--json] [--egl auto|surfaceless|device]\n";
 
@@ -59,6 +63,7 @@ const char* expected_value(const std::string& option) {
   if (option == "--png-compression") return "a level 0-9";
   if (option == "--width" || option == "--height") return "a whole number of pixels";
   if (option == "--egl") return "auto, surfaceless or device";
+  if (option == "--model") return "NAME=FILE (a model file the scene names as \"model\": \"NAME\")";
   return nullptr;
 }
 
@@ -114,6 +119,10 @@ std::optional<RenderArgs> parse_args(int argc, char** argv, const char* usage) {
       std::optional<int> pixels = pixels_value(v);
       ok = pixels.has_value();
       (arg == "--width" ? args.width : args.height) = pixels;
+    } else if (arg == "--model") {
+      const std::size_t equals = v.find('=');
+      ok = equals != std::string::npos && equals > 0 && equals + 1 < v.size();
+      if (ok) args.models.emplace_back(v.substr(0, equals), v.substr(equals + 1));
     } else if (arg == "--egl") {
       std::optional<EglPlatform> platform = parse_platform(v);
       ok = platform.has_value();
@@ -255,8 +264,13 @@ int run_render_command(int argc, char** argv) {
     return 2;
   }
   try {
+    CliModels models;
+    for (const auto& [name, path] : args->models)
+      if (!models.add(name, path)) return 1;
     Renderer renderer(RendererOptions{args->platform});
-    ParseResult parsed = parse_scene_text(*text, renderer.gl_limits());
+    Limits limits = renderer.gl_limits();
+    limits.models = &models;
+    ParseResult parsed = parse_scene_text(*text, limits);
     if (!parsed.ok()) {
       for (const Problem& problem : parsed.problems) std::cerr << "glint: " << to_string(problem) << '\n';
       return 1;
@@ -269,7 +283,7 @@ int run_render_command(int argc, char** argv) {
                 << ": give --format, or an OUT that agrees\n";
       return 2;
     }
-    Image image = renderer.render(scene);
+    Image image = renderer.render(models.drawable(scene));
     EncodeOptions encode;
     encode.png_compression = args->png_compression.value_or(scene.png_compression);
     if (!write_output(args->output, encode_image(image, encode))) {

@@ -282,7 +282,7 @@ void HttpServer::configure() {
   router_.set_keep_alive_timeout(std::max(1, options.keep_alive_ms / 1000));
   // A backstop for bodies with Content-Length; chunked bodies are counted by
   // the render route itself (cpp-httplib does not bound them).
-  router_.set_payload_max_length(static_cast<std::size_t>(options.max_body));
+  router_.set_payload_max_length(static_cast<std::size_t>(std::max(options.max_body, options.max_model_bytes)));
 }
 
 bool HttpServer::allowed_origin(const httplib::Request& req) const {
@@ -332,10 +332,13 @@ void HttpServer::install_hooks() {
         return HandlerResponse::Handled;
       }
     }
-    if (body_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(service_.options.max_body)) {
-      ProblemDetails problem = make_problem(413, "body_too_large", "Content Too Large",
+    // A model file has its own limit (--max-model-bytes), a JSON body --max-body.
+    const bool model_post = body_post && std::string_view(route->label) == "/v1/models";
+    const std::int64_t body_limit = model_post ? service_.options.max_model_bytes : service_.options.max_body;
+    if (body_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(body_limit)) {
+      ProblemDetails problem = make_problem(413, model_post ? "model_too_large" : "body_too_large", "Content Too Large",
                              "the body is " + req.get_header_value("Content-Length") + " bytes; the limit is " +
-                                 std::to_string(service_.options.max_body));
+                                 std::to_string(body_limit) + (model_post ? " (--max-model-bytes)" : ""));
       send_problem(res, std::move(problem));
       close_after(res);
       return HandlerResponse::Handled;
@@ -407,6 +410,7 @@ void HttpServer::install_routes() {
   install_render_routes(router_, service_);
   install_compare_routes(router_, service_);
   install_info_routes(router_, service_);
+  install_model_routes(router_, service_);
   install_static_routes(router_, service_);
 }
 

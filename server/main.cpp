@@ -4,6 +4,7 @@
 #include <iostream>
 #include <string_view>
 
+#include "server/cli_models.h"
 #include "server/cli_render.h"
 #include "server/serve_main.h"
 #include "server/version.h"
@@ -17,6 +18,7 @@ constexpr const char* kUsage =
     "  render   render a scene file (or a preset) to an image\n"
     "  presets  list the presets (the lecture's demos)\n"
     "  info     print the EGL platform, GL strings and limits\n"
+    "  models   models add FILE: import a model file into the store, print its id\n"
     "  serve    run the HTTP/JSON rendering service\n\n"
     "glint <command> --help describes a command's options; glint --version prints the version.\n";
 
@@ -28,6 +30,7 @@ int main(int argc, char** argv) {
   if (command == "render") return glint::run_render_command(argc, argv);
   if (command == "presets") return glint::run_presets_command(argc, argv);
   if (command == "info") return glint::run_info_command(argc, argv);
+  if (command == "models") return glint::run_models_command(argc, argv);
   if (command == "serve") return glint::run_serve_command(argc, argv);
   if (command == "worker") return glint::run_worker_command(argc, argv);  // internal: started by serve
   if (command == "--version" || command == "version") {

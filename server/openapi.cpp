@@ -2,6 +2,7 @@
 
 #include "api/presets.h"
 #include "api/schema.h"
+#include "renderer/model_store.h"
 #include "server/version.h"
 
 namespace glint {
@@ -79,6 +80,74 @@ Json image_responses() {
           {"422", problem_response("the scene breaks the contract; `errors` lists every problem")},
           {"500", problem_response("an internal fault, such as a render worker crash")},
           {"503", response_ref("Unavailable")}};
+}
+
+// The upload example: a one-triangle glTF 2 with its buffer embedded as a
+// data: URI, a JSON document, so that the example test can post it as it
+// posts every JSON example (sniffed as glTF by its first byte).
+Json example_gltf() {
+  return Json::parse(R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+    "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+    "buffers": [{"byteLength": 36, "uri": "data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],
+    "bufferViews": [{"buffer": 0, "byteLength": 36}],
+    "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]}]})");
+}
+
+// The id the example gets: the SHA-256 of the bytes the example test posts
+// (its compact dump, keys sorted).
+std::string example_model_bytes() { return nlohmann::json::parse(example_gltf().dump()).dump(); }
+std::string example_model_id() { return ModelStore::id_of(example_model_bytes()); }
+
+Json model_info_example() {
+  return {{"id", example_model_id()}, {"format", "gltf"}, {"vertices", 3}, {"triangles", 1},
+          {"bounds", {{"min", {0, 0, 0}}, {"max", {1, 1, 0}}}}, {"fileBytes", example_model_bytes().size()}};
+}
+
+void model_paths(Json& paths) {
+  Json binary = {{"schema", {{"type", "string"}, {"contentMediaType", "application/octet-stream"}}}};
+  Json info_schema = ref("ModelInfo");
+  Json id_parameter = {{"name", "id"}, {"in", "path"}, {"required", true}, {"schema", {{"type", "string"}}},
+                       {"description", "sha256:<64 hex> of the file's bytes"}, {"example", example_model_id()}};
+  paths["/v1/models"] = {
+      {"post",
+       {{"operationId", "uploadModel"},
+        {"summary", "Store a model file (OBJ, PLY, STL, OFF, glTF 2 .gltf/.glb) by its content"},
+        {"description", "The body is the file. Its format comes from ?format=, else a model Content-Type "
+                        "(model/obj, model/stl, model/gltf+json, model/gltf-binary, ...), else ?filename='s "
+                        "ending, else its first bytes. A worker imports it (never the HTTP process); its "
+                        "materials are ignored. A scene then names it: {\"shape\": \"model\", \"model\": id}."},
+        {"parameters", {{{"name", "format"}, {"in", "query"}, {"required", false},
+                         {"schema", {{"type", "string"}, {"enum", {"obj", "ply", "stl", "off", "gltf", "glb"}}}}},
+                        {{"name", "filename"}, {"in", "query"}, {"required", false},
+                         {"description", "the file's name; its ending names the format"},
+                         {"schema", {{"type", "string"}}}}}},
+        {"requestBody", {{"required", true},
+                         {"content", {{"model/gltf+json", {{"schema", {{"type", "object"}}},
+                                                           {"examples", {{"triangle", example("A one-triangle glTF 2, buffer embedded", example_gltf())}}}}},
+                                      {"application/octet-stream", binary}}}}},
+        {"responses",
+         {{"200", json_response("these bytes were already stored: the same id", info_schema, model_info_example())},
+          {"201", json_response("stored", info_schema, model_info_example())},
+          {"400", problem_response("an empty or unreadable body")},
+          {"413", problem_response("model_too_large: the file is over --max-model-bytes")},
+          {"422", problem_response("unsupported_format, invalid_model, no_triangles, too_many_vertices, "
+                                   "too_many_triangles (over --max-triangles), import_crashed")},
+          {"503", response_ref("Unavailable")}}}}},
+      {"get", {{"operationId", "listModels"},
+               {"summary", "The stored models, most recently used first"},
+               {"responses", {{"200", json_response("the models and the store's bytes", {{"type", "object"}},
+                                                    {{"models", Json::array({model_info_example()})},
+                                                     {"storeBytes", 1200}, {"maxStoreBytes", 1073741824}})}}}}}};
+  paths["/v1/models/{id}"] = {
+      {"get", {{"operationId", "getModel"},
+               {"summary", "A stored model's description"},
+               {"parameters", {id_parameter}},
+               {"responses", {{"200", json_response("the model", info_schema, model_info_example())},
+                              {"404", problem_response("unknown_model")}}}}},
+      {"delete", {{"operationId", "deleteModel"},
+                  {"summary", "Remove a stored model (scenes naming it then answer 422 unknown_model)"},
+                  {"parameters", {id_parameter}},
+                  {"responses", {{"204", {{"description", "removed"}}}, {"404", problem_response("unknown_model")}}}}}};
 }
 
 Json get_operation(const char* id, const char* summary, Json responses) {
@@ -161,6 +230,7 @@ Json paths() {
                 {"content", {{"text/plain", {{"schema", {{"type", "string"}}}}}}}}}});
   paths["/openapi.json"] = get_operation("openapi", "This document",
                                          {{"200", json_response("OpenAPI 3.1", {{"type", "object"}})}});
+  model_paths(paths);
   return paths;
 }
 
@@ -249,6 +319,15 @@ Json openapi_document(const Limits& limits, std::int64_t max_body) {
       {"type", "object"},
       {"properties", {{"name", {{"type", "string"}}}, {"title", {{"type", "string"}}},
                       {"description", {{"type", "string"}}}, {"href", {{"type", "string"}}}}}};
+  document["components"]["schemas"]["ModelInfo"] = {
+      {"type", "object"},
+      {"required", {"id", "format", "vertices", "triangles", "bounds"}},
+      {"properties", {{"id", {{"type", "string"}, {"description", "sha256:<64 hex> of the file's bytes"}}},
+                      {"format", {{"type", "string"}}},
+                      {"vertices", {{"type", "integer"}}},
+                      {"triangles", {{"type", "integer"}}},
+                      {"bounds", {{"type", "object"}, {"description", "min and max corners, the file's coordinates"}}},
+                      {"fileBytes", {{"type", "integer"}}}}}};
   document["components"]["responses"]["Unavailable"] = {
       {"description", "the render queue is full, a deadline passed, or workers are not ready"},
       {"headers", {{"Retry-After", {{"schema", {{"type", "integer"}}}}}}},

@@ -117,6 +117,17 @@ const std::vector<Flag>& flags() {
        }},
       {"png-compression", "PNG level 0-9 for scenes without pngCompression (default 1)",
        integer(&ServeOptions::png_compression, 0, 9)},
+      {"model-dir", "folder of the model store, shared by every worker and replica (default "
+                    "$XDG_CACHE_HOME/glint/models, else ~/.cache/glint/models, else /tmp/glint-models)",
+       [](ServeOptions& o, const std::string& v) -> std::optional<std::string> {
+         if (v.empty()) return "expected a folder";
+         o.model_dir = v;
+         return std::nullopt;
+       }},
+      {"max-model-bytes", "largest model file POST /v1/models takes; past it 413 (default 67108864)",
+       integer(&ServeOptions::max_model_bytes, 1, std::int64_t{1} << 31)},
+      {"model-store-bytes", "bytes the model store keeps; least recently used out past it (default 1073741824)",
+       integer(&ServeOptions::model_store_bytes, 1, std::int64_t{1} << 50)},
   };
   return kFlags;
 }

@@ -50,6 +50,11 @@ struct ServeOptions {
   // The level an absent pngCompression means (Limits::default_png_compression);
   // a scene's own pngCompression wins. The CLI's default, so the bytes agree.
   int png_compression = EncodeOptions::kDefaultPngCompression;
+  // The model store (docs/MODELS.md): its folder (empty: ModelStore::default_directory()),
+  // the largest file POST /v1/models takes (413 past it), the store's budget (LRU past it).
+  std::string model_dir;
+  std::int64_t max_model_bytes = std::int64_t{64} << 20;
+  std::int64_t model_store_bytes = std::int64_t{1} << 30;
 };
 
 struct OptionsHelp {};  // --help was asked for

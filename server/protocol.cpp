@@ -120,6 +120,16 @@ void visit_render_request(Io& io, Message& m) {
 }
 
 template <class Io, class Message>
+void visit_import_request(Io& io, Message& m) {
+  io.field(m.id);
+  io.field(m.format);
+  io.field(m.file_bytes);
+  io.field(m.max_vertices);
+  io.field(m.max_triangles);
+  io.field(m.deadline_unix_ms);
+}
+
+template <class Io, class Message>
 void visit_render_response(Io& io, Message& m) {
   io.field(m.id);
   io.field(m.status);
@@ -183,6 +193,13 @@ std::string encode(const RenderRequest& message) {
 std::string encode(const RenderResponse& message) {
   return write_message(MessageType::render_response, message,
                        [](auto& io, auto& m) { visit_render_response(io, m); });
+}
+std::string encode(const ImportRequest& message) {
+  return write_message(MessageType::import_request, message, [](auto& io, auto& m) { visit_import_request(io, m); });
+}
+ImportRequest decode_import_request(std::string_view payload) {
+  return read_message<ImportRequest>(payload, MessageType::import_request,
+                                     [](auto& io, auto& m) { visit_import_request(io, m); });
 }
 Hello decode_hello(std::string_view payload) {
   return read_message<Hello>(payload, MessageType::hello, [](auto& io, auto& m) { visit_hello(io, m); });

@@ -19,7 +19,7 @@
 
 namespace glint::protocol {
 
-enum class MessageType : std::uint8_t { hello = 1, render_request = 2, render_response = 3 };
+enum class MessageType : std::uint8_t { hello = 1, render_request = 2, render_response = 3, import_request = 4 };
 
 // Sent once by a worker when its Renderer is up (or has failed to come up).
 struct Hello {
@@ -34,6 +34,17 @@ struct RenderRequest {
   std::uint64_t id = 0;
   std::string scene_text;  // canonical_text() of a validated scene (pngCompression resolved)
   std::int64_t deadline_unix_ms = 0;  // the worker skips work already too late
+};
+
+// A model file to import (renderer/model_import.h) and store in the
+// worker's --model-dir; answered by a RenderResponse whose `image` is a JSON
+// object: {"model": <info>} or {"problem": {"code", "message"}}.
+struct ImportRequest {
+  std::uint64_t id = 0;
+  std::string format;      // "obj", ...; empty: sniffed from the bytes
+  std::string file_bytes;
+  std::int64_t max_vertices = 0, max_triangles = 0;
+  std::int64_t deadline_unix_ms = 0;
 };
 
 enum class RenderStatus : std::uint8_t { ok = 0, invalid_scene = 1, render_failed = 2, too_late = 3 };
@@ -58,10 +69,12 @@ inline constexpr std::uint32_t kMaxFrameBytes = 1u << 30;
 std::string encode(const Hello& message);
 std::string encode(const RenderRequest& message);
 std::string encode(const RenderResponse& message);
+std::string encode(const ImportRequest& message);
 // Each throws glint::Error on a truncated or malformed payload.
 Hello decode_hello(std::string_view payload);
 RenderRequest decode_render_request(std::string_view payload);
 RenderResponse decode_render_response(std::string_view payload);
+ImportRequest decode_import_request(std::string_view payload);
 
 // Blocking frame I/O on a stream socket. write_frame sends the header and
 // payload (`encoded` is what encode() returned: type byte + fields) and

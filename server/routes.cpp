@@ -15,6 +15,8 @@ const RouteSpec kRoutes[] = {
     {"/readyz", "/readyz", "GET, HEAD, OPTIONS"},
     {"/metrics", "/metrics", "GET, HEAD, OPTIONS"},
     {"/openapi.json", "/openapi.json", "GET, HEAD, OPTIONS"},
+    {"/v1/models", "/v1/models", "GET, HEAD, POST, OPTIONS", true},
+    {"/v1/models/{id}", "/v1/models/([^/]+)", "GET, HEAD, DELETE, OPTIONS"},
 };
 
 }  // namespace

@@ -26,5 +26,6 @@ void install_render_routes(httplib::Server& server, Service& service);
 void install_compare_routes(httplib::Server& server, Service& service);
 void install_info_routes(httplib::Server& server, Service& service);
 void install_static_routes(httplib::Server& server, Service& service);
+void install_model_routes(httplib::Server& server, Service& service);  // model_routes.cpp
 
 }  // namespace glint

@@ -65,8 +65,10 @@ int run_serve_command(int argc, char** argv) {
     std::cerr << "glint serve: " << *error << '\n';
     return 1;
   }
-  service.pool = std::make_unique<WorkerPool>(WorkerPoolOptions{
-      .workers = service.options.workers, .queue_capacity = static_cast<std::size_t>(service.options.queue)});
+  WorkerPoolOptions pool_options{.workers = service.options.workers,
+                                 .queue_capacity = static_cast<std::size_t>(service.options.queue)};
+  if (service.models) pool_options.arguments.insert(pool_options.arguments.end(), {"--model-dir", service.models->directory()});
+  service.pool = std::make_unique<WorkerPool>(pool_options);
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "
             << counted(service.options.workers, "render worker") << std::endl;
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 
+#include <iostream>
+
 #include "server/etag.h"
 
 namespace glint {
@@ -13,6 +15,7 @@ Limits Service::limits() const {
   limits.max_triangles = options.max_triangles;
   limits.max_objects = options.max_objects;
   limits.default_png_compression = options.png_compression;
+  limits.models = models.get();
   if (const std::optional<Limits> gl_limits = pool ? pool->gl_limits() : std::nullopt) {
     const Limits& gl = *gl_limits;
     limits.max_width = std::min(limits.max_width, gl.max_width);
@@ -21,6 +24,16 @@ Limits Service::limits() const {
     limits.max_samples = std::min(limits.max_samples, gl.max_samples);
   }
   return limits;
+}
+
+std::unique_ptr<ModelStore> Service::open_model_store(const ServeOptions& options) {
+  const std::string directory = options.model_dir.empty() ? ModelStore::default_directory() : options.model_dir;
+  try {
+    return std::make_unique<ModelStore>(directory, options.model_store_bytes);
+  } catch (const std::exception& error) {
+    std::cerr << "glint serve: " << error.what() << "; POST /v1/models will answer 503\n";
+    return nullptr;
+  }
 }
 
 std::string Service::renderer_identity() const {

@@ -11,6 +11,7 @@
 #include "server/metrics.h"
 #include "server/options.h"
 #include "server/worker_pool.h"
+#include "renderer/model_store.h"
 
 namespace glint {
 
@@ -24,6 +25,10 @@ struct Service {
   ImageCache cache;
   RenderFlights flights;  // renders in flight by ETag (single-flight)
   Metrics metrics;
+  // The model store (docs/MODELS.md); null if its folder cannot be made
+  // (said on stderr; /v1/models answers 503).
+  std::unique_ptr<ModelStore> models = open_model_store(options);
+  static std::unique_ptr<ModelStore> open_model_store(const ServeOptions& options);
 
   // The validator's limits: the flags, narrowed by what the GL reported.
   Limits limits() const;

@@ -17,6 +17,7 @@
 #include "renderer/clock.h"
 #include "renderer/error.h"
 #include "renderer/image_io.h"
+#include "renderer/model_store.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
 #include "server/protocol.h"
@@ -40,7 +41,15 @@ Limits trusted_limits(const Renderer& renderer) {
   return limits;
 }
 
-protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
+// The store's models as the renderer draws them: meshes (a model removed
+// since the HTTP process validated the scene is a render_failed).
+Scene drawable(const Scene& scene, const ModelStore* store) {
+  return with_model_meshes(scene, [&](const std::string& id) {
+    return store != nullptr ? store->load_mesh(id) : std::nullopt;
+  });
+}
+
+protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits, const ModelStore* store,
                                     const protocol::RenderRequest& request) {
   protocol::RenderResponse response;
   response.id = request.id;
@@ -60,7 +69,7 @@ protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits,
     deadline = Clock::now() + std::chrono::milliseconds(request.deadline_unix_ms - unix_ms_now());
   try {
     RenderStats stats;
-    Image image = renderer.render(*parsed.scene, &stats, deadline);
+    Image image = renderer.render(drawable(*parsed.scene, store), &stats, deadline);
     Clock::time_point encode_start = Clock::now();
     response.image = encode_image(image, EncodeOptions{parsed.scene->png_compression});
     response.encode_ms = ms_since(encode_start);
@@ -97,9 +106,62 @@ std::string encode_response(const protocol::RenderResponse& response) {
   return protocol::encode(failed);
 }
 
+// Untrusted bytes through Assimp: here, in a worker, never in the HTTP
+// process. A crash costs this worker (replaced) and this request only.
+protocol::RenderResponse import_one(ModelStore* store, const protocol::ImportRequest& request) {
+  protocol::RenderResponse response;
+  response.id = request.id;
+  if (request.deadline_unix_ms != 0 && unix_ms_now() > request.deadline_unix_ms) {
+    response.status = protocol::RenderStatus::too_late;
+    return response;
+  }
+  nlohmann::json answer;
+  const auto problem = [&](std::string code, std::string message) {
+    answer = {{"problem", {{"code", std::move(code)}, {"message", std::move(message)}}}};
+  };
+  const std::optional<ModelFormat> format =
+      request.format.empty() ? std::nullopt : format_from_name(request.format);
+  if (store == nullptr) {
+    problem("no_model_store", "this worker has no model directory");
+  } else if (!request.format.empty() && !format) {
+    problem("unsupported_format", "expected one of " + format_names() + ", got " + request.format);
+  } else {
+    const ModelImport imported =
+        import_model(request.file_bytes, format, ModelImportLimits{request.max_vertices, request.max_triangles});
+    if (!imported.mesh) {
+      problem(imported.code, imported.message);
+    } else {
+      try {
+        answer = {{"model", info_json(store->put(request.file_bytes, imported.format, *imported.mesh))}};
+      } catch (const std::exception& error) {
+        response.status = protocol::RenderStatus::render_failed;
+        response.error = error.what();
+        return response;
+      }
+    }
+  }
+  const std::string text = answer.dump();
+  response.image.assign(text.begin(), text.end());
+  return response;
+}
+
+// `glint worker [--model-dir DIR]`: the store it reads models from and
+// writes imports to; none given: no models.
+std::unique_ptr<ModelStore> open_store(int argc, char** argv) {
+  for (int i = 2; i + 1 < argc; ++i) {
+    if (std::string_view(argv[i]) != "--model-dir") continue;
+    try {
+      return std::make_unique<ModelStore>(argv[i + 1]);
+    } catch (const std::exception& error) {
+      std::fprintf(stderr, "glint worker: %s\n", error.what());
+    }
+  }
+  return nullptr;
+}
+
 }  // namespace
 
-int run_worker_command(int /*argc*/, char** /*argv*/) {
+int run_worker_command(int argc, char** argv) {
   // The HTTP process drains and then closes our socket on SIGINT/SIGTERM;
   // a Ctrl-C delivered to the whole process group must not cut a render short.
   std::signal(SIGINT, SIG_IGN);
@@ -133,11 +195,16 @@ int run_worker_command(int /*argc*/, char** /*argv*/) {
                  hello.ok ? "lost the server" : hello.error.c_str());
     return 1;
   }
-  const Limits limits = trusted_limits(*renderer);
+  const std::unique_ptr<ModelStore> store = open_store(argc, argv);
+  Limits limits = trusted_limits(*renderer);
+  limits.models = store.get();
   try {
     while (std::optional<protocol::Frame> frame = protocol::read_frame(kWorkerFd)) {
-      protocol::RenderRequest request = protocol::decode_render_request(frame->payload);
-      if (!protocol::write_frame(kWorkerFd, encode_response(render_one(*renderer, limits, request)))) break;
+      protocol::RenderResponse response =
+          frame->type == protocol::MessageType::import_request
+              ? import_one(store.get(), protocol::decode_import_request(frame->payload))
+              : render_one(*renderer, limits, store.get(), protocol::decode_render_request(frame->payload));
+      if (!protocol::write_frame(kWorkerFd, encode_response(response))) break;
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid), error.what());

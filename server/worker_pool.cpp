@@ -72,6 +72,7 @@ RenderOutcome failure(RenderOutcome::Status status, std::string error) {
 
 struct WorkerPool::Job {
   std::string scene_text;
+  std::optional<protocol::ImportRequest> import;  // set: an import, not a render
   RenderClass render_class = RenderClass::gl;
   Clock::time_point enqueued, deadline;
   std::mutex mutex;
@@ -108,6 +109,19 @@ RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadl
   job->render_class = render_class;
   job->enqueued = Clock::now();
   job->deadline = deadline;
+  return submit(job);
+}
+
+RenderOutcome WorkerPool::import_model(protocol::ImportRequest request, Clock::time_point deadline) {
+  auto job = std::make_shared<Job>();
+  job->import = std::move(request);
+  job->enqueued = Clock::now();
+  job->deadline = deadline;
+  return submit(job);
+}
+
+RenderOutcome WorkerPool::submit(const std::shared_ptr<Job>& job) {
+  const Clock::time_point deadline = job->deadline;
   {
     std::lock_guard lock(mutex_);
     if (stopping_) return failure(RenderOutcome::Status::shutting_down, "the server is shutting down");
@@ -350,7 +364,11 @@ void WorkerPool::serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& sha
   protocol::RenderRequest request{next_id_++, job.scene_text, to_unix_ms(job.deadline)};
   std::string request_frame;
   try {
-    request_frame = protocol::encode(request);
+    if (job.import) {
+      job.import->id = request.id;
+      job.import->deadline_unix_ms = request.deadline_unix_ms;
+    }
+    request_frame = job.import ? protocol::encode(*job.import) : protocol::encode(request);
     if (request_frame.size() > options_.max_frame_bytes)
       throw Error("the render request is " + std::to_string(request_frame.size()) + " bytes, over the worker frame limit of " +
                   std::to_string(options_.max_frame_bytes));

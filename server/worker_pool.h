@@ -68,6 +68,11 @@ class WorkerPool {
   RenderOutcome render(std::string scene_text, Clock::time_point deadline,
                        RenderClass render_class = RenderClass::gl);
 
+  // A model file imported and stored by a worker (protocol::ImportRequest):
+  // ok with the worker's JSON answer in `image`, or the pool's failure (a
+  // crashed importer: worker_crashed, its worker replaced). Never throws.
+  RenderOutcome import_model(protocol::ImportRequest request, Clock::time_point deadline);
+
   bool ready() const;  // every worker has said hello
   std::optional<protocol::Hello> hello() const;  // the latest successful hello
   // hello(), waiting for the first one until `until` (not once shut down).
@@ -98,6 +103,7 @@ class WorkerPool {
   void release_slot(Slot& slot);  // mutex_ held
   void serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& job);
   void finish(Job& job, RenderOutcome outcome);  // the first outcome wins
+  RenderOutcome submit(const std::shared_ptr<Job>& job);
 
   WorkerPoolOptions options_;
   int max_reference_ = 1;

@@ -1,0 +1,19 @@
+#include "api/model_catalog.h"
+
+#include <cmath>
+
+#include "api/scene.h"
+
+namespace glint {
+
+glm::dmat4 fit_matrix(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max) {
+  const glm::dvec3 centre = 0.5 * (bounds_min + bounds_max);
+  const double half_diagonal = 0.5 * length_of(bounds_max - bounds_min);
+  // A single point (or an empty model) has no extent to scale: only centred.
+  const double scale = half_diagonal > 0 && std::isfinite(half_diagonal) ? 1 / half_diagonal : 1;
+  glm::dmat4 m(scale);
+  m[3] = glm::dvec4(-centre * scale, 1);
+  return m;
+}
+
+}  // namespace glint
