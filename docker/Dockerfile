@@ -60,7 +60,8 @@ RUN apt-get update \
       libegl1 libopengl0 libglvnd0 libegl-mesa0 libgl1-mesa-dri \
       curl \
  && rm -rf /var/lib/apt/lists/* \
- && useradd --system --uid 10001 --user-group --home-dir /home/glint --create-home --shell /usr/sbin/nologin glint
+ && useradd --system --uid 10001 --user-group --home-dir /home/glint --create-home --shell /usr/sbin/nologin glint \
+ && install -d -o glint -g glint /var/lib/glint/models
 COPY --from=build /out/glint /usr/local/bin/glint
 COPY web/ /usr/local/share/glint/web/
 # Fail the build, not the first request, if a shared library is missing.
@@ -70,9 +71,11 @@ USER 10001:10001
 WORKDIR /home/glint
 # Every `glint serve` flag is also an environment variable (--workers is
 # GLINT_WORKERS, --max-body GLINT_MAX_BODY, ...); a flag given in CMD wins.
-# Mesa's shader cache goes to /tmp so that the root filesystem can be read-only.
+# Mesa's shader cache goes to /tmp so that the root filesystem can be read-only;
+# the model store to /var/lib/glint/models, a volume every replica shares (docs/MODELS.md).
 ENV GLINT_PORT=8080 \
     GLINT_WEB_ROOT=/usr/local/share/glint/web \
+    GLINT_MODEL_DIR=/var/lib/glint/models \
     MESA_SHADER_CACHE_DIR=/tmp/mesa-shader-cache
 EXPOSE 8080
 # glint has no health-check subcommand: curl its /healthz.

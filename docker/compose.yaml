@@ -25,11 +25,16 @@ services:
       # worker per core each would only fight over the same cores.
       GLINT_WORKERS: ${GLINT_WORKERS:-1}
       GLINT_LOG_FORMAT: json
+      # Every replica reads and writes one model store (docs/MODELS.md): a
+      # model uploaded through any replica renders on all of them.
+      GLINT_MODEL_DIR: /var/lib/glint/models
       # GLINT_EGL_PLATFORM: device      # on a GPU host; see docs/DEPLOYMENT.md, GPU nodes
     init: true
     read_only: true
     tmpfs:
       - /tmp
+    volumes:
+      - models:/var/lib/glint/models
     cap_drop: [ALL]
     security_opt: ["no-new-privileges:true"]
     restart: unless-stopped
@@ -60,3 +65,8 @@ services:
     cap_drop: [ALL]
     security_opt: ["no-new-privileges:true"]
     restart: unless-stopped
+
+volumes:
+  # The shared model store; the image's /var/lib/glint/models (owned by the
+  # glint user) seeds its ownership. On several hosts: a network volume.
+  models:

@@ -1,5 +1,6 @@
 #include "server/connection_guard.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <random>
 #include <vector>
@@ -166,7 +167,10 @@ HeadCheck check_head(std::string_view bytes, const HeadLimits& limits) {
   if (expect && !continue_expected)
     return refuse(417, "expectation_failed", "Expectation Failed",
                   "Expect \"" + std::string(expect->value.substr(0, 64)) + "\" is not supported; only 100-continue");
-  if (body <= limits.max_body) check.body_length = body;
+  // A model upload's body has its own limit; every other route's, max_body.
+  const bool model_upload = lines[0].starts_with("POST /v1/models ") || lines[0].starts_with("POST /v1/models?");
+  if (body <= (model_upload ? std::max(limits.max_body, limits.max_model_body) : limits.max_body))
+    check.body_length = body;
   check.send_continue = continue_expected && check.body_length > 0;
 
   check.head.reserve(end_of_head - start + 32);

@@ -18,6 +18,7 @@ struct HeadLimits {
   std::size_t max_head_bytes = 16 << 10;
   std::size_t max_headers = 100;
   std::int64_t max_body = 4 << 20;
+  std::int64_t max_model_body = 0;  // POST /v1/models: a model file (--max-model-bytes), if larger
 };
 
 struct HeadCheck {

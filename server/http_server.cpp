@@ -143,7 +143,7 @@ class ConnectionStream final : public httplib::Stream {
       : connection_(connection),
         sink_(sink),
         read_deadline_(Clock::now() + std::chrono::milliseconds(options.body_timeout_ms)),
-        read_budget_(4 * options.max_body + (64 << 10)),  // chunk framing included; the route counts payload
+        read_budget_(4 * std::max(options.max_body, options.max_model_bytes) + (64 << 10)),  // chunk framing included; the route counts payload
         write_timeout_(options.write_timeout_ms) {}
 
   bool is_readable() const override { return at_ < connection_.in.size() || connection_.fd >= 0; }
@@ -259,7 +259,8 @@ HttpServer::HttpServer(Service& service) : service_(service) {
   const ServeOptions& options = service_.options;
   limits_ = HeadLimits{.max_head_bytes = static_cast<std::size_t>(options.max_head_bytes),
                        .max_headers = static_cast<std::size_t>(options.max_headers),
-                       .max_body = options.max_body};
+                       .max_body = options.max_body,
+                       .max_model_body = options.max_model_bytes};
   max_connections_ = clamp_connections(options);
   wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   configure();

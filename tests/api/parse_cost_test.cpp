@@ -70,6 +70,7 @@ TEST(ParseCost, CanonicalExpansionOfEveryShapeIsUnderTheBound) {
   double worst = 0;
   for (const std::string_view kind : enum_names<ShapeKind>()) {
     if (kind == "mesh") continue;  // needs positions, which are written back about 2x
+    if (kind == "model") continue;  // needs a stored model (tests/api/model_shape_test.cpp)
     const std::string object = R"({"shape":")" + std::string(kind) + R"("})";
     const std::string body = adversarial::repeated(
         "{\"objects\":[", [&](std::size_t) { return object; }, "]}", 16 << 10);  // teapots within the triangle limit

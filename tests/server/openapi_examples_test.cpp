@@ -84,7 +84,8 @@ std::string media_type(const std::string& content_type) { return content_type.su
 class OpenApiExamples : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    server_ = new ServerProcess({"--workers", "1"});
+    // POST /v1/models's example is stored: in a folder of this test's own.
+    server_ = new ServerProcess({"--workers", "1", "--model-dir", ::testing::TempDir() + "glint-openapi-models"});
     ASSERT_TRUE(server_->wait_ready()) << server_->stderr_text();
     auto client = server_->client();
     auto res = client.Get("/openapi.json");

@@ -10,9 +10,80 @@ const kSimpleKeys = ['color', 'specular', 'shininess'];  // TW: one colour, one 
 const kNewObjectMaterial = { color: 0.8 };               // GL's default diffuse, as TW's one colour
 const kMaxOpenObjects = 5;  // more objects than this (the teddy bear's 12) start folded
 
+// Model files (docs/MODELS.md): picked with the button or dropped anywhere on
+// the page, uploaded to POST /v1/models (progress in the button), then added
+// as an object with the new object's material.
+const kModelFiles = '.obj,.ply,.stl,.off,.gltf,.glb';
+let addModelFile = null;  // the objects panel on screen's; the page-wide drop handler calls it
+
+function uploadModel(file, progress) {
+  return new Promise((resolve, reject) => {
+    const xhr = new XMLHttpRequest();
+    xhr.open('POST', `/v1/models?filename=${encodeURIComponent(file.name)}`);
+    xhr.upload.onprogress = (event) => { if (event.lengthComputable) progress(Math.round((100 * event.loaded) / event.total)); };
+    xhr.onload = () => {
+      let body = {};
+      try { body = JSON.parse(xhr.responseText); } catch { /* not JSON: the status says it */ }
+      if (xhr.status === 200 || xhr.status === 201) resolve(body);
+      else reject(new Error(body.detail ?? `HTTP ${xhr.status}`));
+    };
+    xhr.onerror = () => reject(new Error('the upload did not reach the server'));
+    xhr.send(file);
+  });
+}
+
+let dropInstalled = false;
+function installModelDrop() {
+  if (dropInstalled) return;
+  dropInstalled = true;
+  document.addEventListener('dragover', (event) => { if (event.dataTransfer?.types?.includes('Files')) event.preventDefault(); });
+  document.addEventListener('drop', (event) => {
+    const file = event.dataTransfer?.files?.[0];
+    if (!file || !addModelFile) return;
+    event.preventDefault();
+    addModelFile(file);
+  });
+}
+
+function modelUpload(ctx) {
+  const input = h('input', { type: 'file', accept: kModelFiles, hidden: true, 'aria-label': 'model file to upload' });
+  const upload = button('Upload model…', () => input.click(), { title: `OBJ, PLY, STL, OFF, glTF 2: or drop the file on the page` });
+  addModelFile = async (file) => {
+    upload.disabled = true;
+    try {
+      const info = await uploadModel(file, (percent) => { upload.textContent = `Uploading ${percent}%`; });
+      const objects = ctx.get('/objects') ?? [];
+      ctx.setQuiet('/objects', [...clone(objects), { shape: 'model', model: info.id, material: clone(kNewObjectMaterial) }]);
+      ctx.rebuild();
+    } catch (error) {
+      upload.disabled = false;
+      upload.textContent = 'Upload model…';
+      upload.title = `Not uploaded: ${error.message}`;
+      ctx.errorSlots?.show?.('/objects', `Model not uploaded: ${error.message}`);
+    }
+  };
+  input.onchange = () => { if (input.files?.[0]) addModelFile(input.files[0]); };
+  installModelDrop();
+  return [upload, input];
+}
+
+// A model's id: the stored models (GET /v1/models) to choose from.
+function modelField(ctx, pointer) {
+  const current = ctx.get(pointer) ?? '';
+  const select = h('select', { id: uid(), 'aria-label': pointer }, h('option', { value: current }, current || '(none)'));
+  select.onchange = () => ctx.set(pointer, select.value);
+  fetch('/v1/models').then((res) => (res.ok ? res.json() : { models: [] })).then(({ models }) => {
+    for (const model of models ?? []) {
+      if (model.id === current) continue;
+      select.append(h('option', { value: model.id }, `${model.id.slice(0, 19)}… · ${model.format}, ${model.triangles} triangles`));
+    }
+  }).catch(() => {});
+  return h('label.field', {}, h('span', {}, 'model (a stored file)'), select);
+}
+
 export function objectsSection(ctx, schema, scene) {
   const objects = scene.objects ?? [];
-  const shapes = schema.shapes();
+  const shapes = schema.shapes().filter((s) => s !== 'model');  // a model is added by uploading its file
   const shapeSelect = h('select', { id: uid(), 'aria-label': 'shape of the new object' },
     ...shapes.map((s) => h('option', { value: s }, s)));
   const add = button('Add object', () => {
@@ -22,13 +93,17 @@ export function objectsSection(ctx, schema, scene) {
     ctx.setQuiet('/objects', [...clone(objects), object]);
     ctx.rebuild();
   });
-  return section(ctx, { pointer: '/objects', title: `Objects (${objects.length}) and their materials`, actions: [shapeSelect, add] },
+  return section(ctx, { pointer: '/objects', title: `Objects (${objects.length}) and their materials`, actions: [shapeSelect, add, ...modelUpload(ctx)] },
     objects.length === 0 ? h('p.hint', {}, 'Nothing is drawn yet: add an object or load a preset.') : null,
     ...objects.map((object, index) => objectSection(ctx, schema, scene, object, index, objects.length <= kMaxOpenObjects)));
 }
 
 // A required array with no default (a mesh's positions): one triangle to start from.
-function exampleFor(key) { return key === 'positions' ? [0, 0, 0, 1, 0, 0, 0, 1, 0] : []; }
+// A model's id: none yet (the scene says unknown_model until one is chosen or uploaded).
+function exampleFor(key) {
+  if (key === 'model') return '';
+  return key === 'positions' ? [0, 0, 0, 1, 0, 0, 0, 1, 0] : [];
+}
 
 function objectSection(ctx, schema, scene, object, index, open) {
   const base = `/objects/${index}`;
@@ -60,6 +135,7 @@ function objectSection(ctx, schema, scene, object, index, open) {
     options: schema.shapes(), onchange: (shape) => { changeShape(ctx, schema, index, shape); ctx.rebuild(); } });
   const parameters = schema.shapeParameters(object.shape).map((leaf) => {
     const pointer = `${base}/${leaf.name}`;
+    if (object.shape === 'model' && leaf.name === 'model') return modelField(ctx, pointer);
     if (leaf.kind === 'vector') return vectorField(ctx, { pointer, leaf, names: ['n', 'm'] });
     return autoField(ctx, pointer, leaf);
   });
