@@ -91,6 +91,7 @@ std::string allowed(const json& row) {
   const std::string type = row.value("type", "");
   if (type == "boolean") return "`true`, `false`";
   if (type == "color") return "any finite";
+  if (type == "string") return "a stored model's id";  // the one free string: a model's id
   return "any finite";
 }
 

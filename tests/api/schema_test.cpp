@@ -239,6 +239,7 @@ TEST(Schema, EveryKeyItListsIsAcceptedByTheParser) {
   });
   for (const json& branch : defs["object"]["oneOf"]) {
     const json shape = branch["properties"]["shape"]["const"];
+    if (shape == "model") continue;  // needs a model catalog: tests/api/model_shape_test.cpp
     const json positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
     expect_each_key_parses(branch["properties"], [&](auto& k, auto& v) {
       json object = json::object();
@@ -334,6 +335,7 @@ TEST(ParameterTable, DefaultsAreTheParsersDefaults) {
   int checked = 0;
   for (const json& r : parameter_table()) {
     if (!r.contains("default")) continue;
+    if (r.value("shapeType", "") == "model") continue;  // needs a catalog: model_shape_test checks fit's default
     std::string pointer = r["pointer"];
     json canonical = lights;
     if (r.contains("shapeType")) {
