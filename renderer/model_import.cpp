@@ -123,9 +123,13 @@ ModelImport import_checked(std::string_view bytes, ModelFormat format, const Mod
   importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS, aiComponent_NORMALS);
   const std::string name = std::string(AI_MEMORYIO_MAGIC_FILENAME) + "." + std::string(format_name(format));
   const aiScene* scene = importer.ReadFile(name.c_str(), post_processing(format));
-  if (scene == nullptr)
+  if (scene == nullptr) {
+    std::string error = importer.GetErrorString();
+    if (error.find("referenced file") != std::string::npos)
+      error += " (only the uploaded file is read: embed a glTF's buffers as data: URIs, or send the .glb)";
     return failed(format, "invalid_model",
-                  "the " + std::string(format_name(format)) + " importer refused the file: " + importer.GetErrorString());
+                  "the " + std::string(format_name(format)) + " importer refused the file: " + error);
+  }
   std::int64_t vertices = 0, triangles = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh& mesh = *scene->mMeshes[m];

@@ -121,15 +121,21 @@ TEST_F(OpenApiExamples, EveryExampleSucceedsAgainstARealServer) {
   auto client = server_->client();
   client.set_read_timeout(60);
   for (const auto& path : (*document_)["paths"].items())
+    for (const bool delete_pass : {false, true})  // a path's DELETE after its GET (keys sort "delete" first)
     for (const auto& entry : path.value().items()) {
       const std::string& method = entry.key();
       const Json& operation = entry.value();
-      const Json& ok = operation["responses"]["200"];
+      // A DELETE (DELETE /v1/models/{id}) answers 204 with no content to check.
+      const bool deletes = method == "delete";
+      if (deletes != delete_pass) continue;
+      const Json ok = operation["responses"].value("200", Json::object());
       for (const ExampleRequest& request : example_requests(path.key(), method, operation, missing)) {
         SCOPED_TRACE(request.label + ": " + request.target);
         httplib::Result res = method == "post" ? client.Post(request.target, request.body, "application/json")
+                              : deletes        ? client.Delete(request.target)
                                                : client.Get(request.target);
         ++sent;
+        if (deletes && res && res->status == 204) continue;
         ASSERT_TRUE(res) << httplib::to_string(res.error());
         EXPECT_GE(res->status, 200);
         EXPECT_LT(res->status, 300) << res->body.substr(0, 2000);
