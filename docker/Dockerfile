@@ -17,7 +17,7 @@ RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
       build-essential cmake pkg-config ca-certificates \
       libcpp-httplib-dev nlohmann-json3-dev libglm-dev libopenimageio-dev \
-      libegl-dev libgl-dev libdeflate-dev \
+      libegl-dev libgl-dev libdeflate-dev libassimp-dev \
  && rm -rf /var/lib/apt/lists/*
 WORKDIR /src
 # Only what the build reads (docker/Dockerfile.dockerignore lets no more in).
@@ -47,6 +47,7 @@ CMD ["/bin/sh", "-c", "mkdir -p /tmp/nginx && exec nginx -p /tmp/nginx/ -c /etc/
 FROM ${DEBIAN} AS runtime
 # Each is what `ldd glint` or Mesa's EGL loader needs at run time, no more:
 #   libcpp-httplib0.11 libopenimageio2.4 libdeflate0  glint's own NEEDED libraries
+#   libassimp5                                        (model import, docs/MODELS.md)
 #   libegl1 libopengl0 libglvnd0                      GLVND: libEGL, libOpenGL, libGLdispatch
 #   libegl-mesa0 libgl1-mesa-dri                      Mesa's EGL vendor and llvmpipe
 #                                                     (swrast_dri.so), dlopened; on NVIDIA
@@ -55,11 +56,12 @@ FROM ${DEBIAN} AS runtime
 #   curl                                              HEALTHCHECK
 RUN apt-get update \
  && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends \
-      libcpp-httplib0.11 libopenimageio2.4 libdeflate0 \
+      libcpp-httplib0.11 libopenimageio2.4 libdeflate0 libassimp5 \
       libegl1 libopengl0 libglvnd0 libegl-mesa0 libgl1-mesa-dri \
       curl \
  && rm -rf /var/lib/apt/lists/* \
- && useradd --system --uid 10001 --user-group --home-dir /home/glint --create-home --shell /usr/sbin/nologin glint
+ && useradd --system --uid 10001 --user-group --home-dir /home/glint --create-home --shell /usr/sbin/nologin glint \
+ && install -d -o glint -g glint /var/lib/glint/models
 COPY --from=build /out/glint /usr/local/bin/glint
 COPY web/ /usr/local/share/glint/web/
 # Fail the build, not the first request, if a shared library is missing.
@@ -69,9 +71,11 @@ USER 10001:10001
 WORKDIR /home/glint
 # Every `glint serve` flag is also an environment variable (--workers is
 # GLINT_WORKERS, --max-body GLINT_MAX_BODY, ...); a flag given in CMD wins.
-# Mesa's shader cache goes to /tmp so that the root filesystem can be read-only.
+# Mesa's shader cache goes to /tmp so that the root filesystem can be read-only;
+# the model store to /var/lib/glint/models, a volume every replica shares (docs/MODELS.md).
 ENV GLINT_PORT=8080 \
     GLINT_WEB_ROOT=/usr/local/share/glint/web \
+    GLINT_MODEL_DIR=/var/lib/glint/models \
     MESA_SHADER_CACHE_DIR=/tmp/mesa-shader-cache
 EXPOSE 8080
 # glint has no health-check subcommand: curl its /healthz.

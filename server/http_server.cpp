@@ -144,7 +144,7 @@ class ConnectionStream final : public httplib::Stream {
       : connection_(connection),
         sink_(sink),
         read_deadline_(Clock::now() + std::chrono::milliseconds(options.body_timeout_ms)),
-        read_budget_(4 * options.max_body + (64 << 10)),  // chunk framing included; the route counts payload
+        read_budget_(4 * std::max(options.max_body, options.max_model_bytes) + (64 << 10)),  // chunk framing included; the route counts payload
         write_timeout_(options.write_timeout_ms) {}
 
   bool is_readable() const override { return at_ < connection_.in.size() || connection_.fd >= 0; }
@@ -260,7 +260,8 @@ HttpServer::HttpServer(Service& service) : service_(service) {
   const ServeOptions& options = service_.options;
   limits_ = HeadLimits{.max_head_bytes = static_cast<std::size_t>(options.max_head_bytes),
                        .max_headers = static_cast<std::size_t>(options.max_headers),
-                       .max_body = options.max_body};
+                       .max_body = options.max_body,
+                       .max_model_body = options.max_model_bytes};
   max_connections_ = clamp_connections(options);
   wake_fd_ = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
   configure();
@@ -283,7 +284,7 @@ void HttpServer::configure() {
   router_.set_keep_alive_timeout(advertised_keep_alive_s(options.keep_alive_ms));
   // A backstop for bodies with Content-Length; chunked bodies are counted by
   // the render route itself (cpp-httplib does not bound them).
-  router_.set_payload_max_length(static_cast<std::size_t>(options.max_body));
+  router_.set_payload_max_length(static_cast<std::size_t>(std::max(options.max_body, options.max_model_bytes)));
 }
 
 bool HttpServer::allowed_origin(const httplib::Request& req) const {
@@ -333,10 +334,13 @@ void HttpServer::install_hooks() {
         return HandlerResponse::Handled;
       }
     }
-    if (body_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(service_.options.max_body)) {
-      ProblemDetails problem = make_problem(413, "body_too_large", "Content Too Large",
+    // A model file has its own limit (--max-model-bytes), a JSON body --max-body.
+    const bool model_post = body_post && std::string_view(route->label) == "/v1/models";
+    const std::int64_t body_limit = model_post ? service_.options.max_model_bytes : service_.options.max_body;
+    if (body_post && req.get_header_value<std::uint64_t>("Content-Length") > static_cast<std::uint64_t>(body_limit)) {
+      ProblemDetails problem = make_problem(413, model_post ? "model_too_large" : "body_too_large", "Content Too Large",
                              "the body is " + req.get_header_value("Content-Length") + " bytes; the limit is " +
-                                 std::to_string(service_.options.max_body));
+                                 std::to_string(body_limit) + (model_post ? " (--max-model-bytes)" : ""));
       send_problem(res, std::move(problem));
       close_after(res);
       return HandlerResponse::Handled;
@@ -413,6 +417,7 @@ void HttpServer::install_routes() {
   install_compare_routes(router_, service_);
   install_explain_routes(router_, service_);
   install_info_routes(router_, service_);
+  install_model_routes(router_, service_);
   install_static_routes(router_, service_);
 }
 
