@@ -13,6 +13,7 @@ namespace {
 
 using reference_detail::Ray;
 using reference_detail::TriangleMesh;
+using reference_detail::winding_sign;
 
 template <typename T>
 glm::dvec3 vec3_at(const std::vector<T>& xyz, std::uint32_t index) {
@@ -49,10 +50,10 @@ std::optional<ExplainedTriangle> explain_triangle(const Scene& drawn, const Obje
   ExplainedTriangle out;
   out.triangle = hit->triangle;
   out.weights = {1 - hit->u - hit->v, hit->u, hit->v};
-  // GL's facing: the winding in window space (a mirroring modelview reverses it).
-  const glm::dvec3 facing_eye = (determinant < 0 ? -1.0 : 1.0) * (normal_matrix * rescaled(hit->facing_normal));
-  // The teapot's reference front is its outside; GL's is its winding's.
-  const glm::dvec3 winding_eye = shape.kind == ShapeKind::teapot ? -facing_eye : facing_eye;
+  // GL's facing: the winding in window space (a mirroring modelview and
+  // glFrontFace(GL_CW) each reverse it), as the reference renderer decides it.
+  const glm::dvec3 winding_eye =
+      winding_sign(determinant, object.front_face) * (normal_matrix * rescaled(hit->facing_normal));
   const glm::dvec3 position_eye = dehomogenize(modelview * glm::dvec4(hit->position, 1));
   out.back = seen_from_back(drawn.camera, winding_eye, position_eye);
   const bool two_sided_back = out.back && drawn.light_model.two_side;

@@ -28,6 +28,7 @@ namespace {
 using reference_detail::Hit;
 using reference_detail::Ray;
 using reference_detail::TriangleMesh;
+using reference_detail::winding_sign;
 
 glm::dvec3 dehomogenize(const glm::dvec4& p) { return glm::dvec3(p) / p.w; }
 
@@ -71,7 +72,7 @@ std::optional<PreparedObject> prepare_object(const Object& object, const glm::dm
   out.inverse = glm::inverse(out.modelview);
   if (!is_finite(out.inverse)) return std::nullopt;
   out.normal_matrix = glm::transpose(glm::inverse(linear));
-  out.winding_sign = (determinant < 0) != (object.front_face == FrontFace::cw) ? -1 : 1;
+  out.winding_sign = winding_sign(determinant, object.front_face);
   const glm::dvec4 last_row(out.modelview[0][3], out.modelview[1][3], out.modelview[2][3],
                             out.modelview[3][3]);
   out.affine = last_row == glm::dvec4(0, 0, 0, 1);

@@ -40,6 +40,13 @@ struct Hit {
   double u = 0, v = 0;
 };
 
+// The sign that turns a Hit's facing_normal, carried to eye space by the
+// normal matrix, into GL's front side: -1 where the modelview mirrors
+// (determinant < 0) or the object's frontFace is "cw", not both.
+inline double winding_sign(double determinant, FrontFace front_face) {
+  return (determinant < 0) != (front_face == FrontFace::cw) ? -1 : 1;
+}
+
 // The analytic shapes: sphere, square, disk, cylinder, cone, torus.
 bool is_analytic(ShapeKind kind);
 std::optional<Hit> intersect_analytic(const Shape& shape, const Ray& ray);

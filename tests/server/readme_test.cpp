@@ -86,18 +86,18 @@ TEST(Readme, EveryHttpApiCurlExampleRunsAndReturnsWhatItSays) {
   ASSERT_GE(examples.size(), 10u);
 
   // One example per endpoint at least.
-  std::set<std::string> missing = {"/v1/render",  "/v1/compare", "/v1/presets", "/v1/presets/", "/v1/info",
-                                   "/healthz",    "/readyz",     "/metrics",    "/openapi.json"};
+  std::set<std::string> missing = {"/v1/render", "/v1/compare", "/v1/explain", "/v1/models", "/v1/presets",
+                                   "/v1/presets/", "/v1/info", "/healthz", "/readyz", "/metrics", "/openapi.json"};
   for (const Example& example : examples)
     for (auto it = missing.begin(); it != missing.end();)
       it = example.command.find("8080" + *it) != std::string::npos ? missing.erase(it) : std::next(it);
   EXPECT_TRUE(missing.empty()) << "no curl example for " << *missing.begin();
 
-  ServerProcess server({"--workers", "2"});
-  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
-  const std::string here = "127.0.0.1:" + std::to_string(server.port());
   std::filesystem::path folder = std::filesystem::temp_directory_path() / ("glint-readme-" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
+  ServerProcess server({"--workers", "2", "--model-dir", (folder / "models").string()});  // uploads stay in the test's folder
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  const std::string here = "127.0.0.1:" + std::to_string(server.port());
 
   static const std::regex kHostPort(R"(([A-Za-z0-9.\-]+):(\d+)/)");
   for (Example example : examples) {
