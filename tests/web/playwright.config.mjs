@@ -6,6 +6,8 @@
 //   CHROMIUM        the browser (default /usr/bin/chromium)
 import { defineConfig } from '@playwright/test';
 import { execFileSync } from 'node:child_process';
+import fs from 'node:fs';
+import os from 'node:os';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
 
@@ -22,6 +24,10 @@ const port = process.env.GLINT_WEB_PORT;
 const binary = path.resolve(here, process.env.GLINT_BIN ?? '../../build/server/glint');
 const webRoot = path.resolve(here, '../../web');
 const serverLog = path.join(here, 'glint-serve.log');  // the access log: kept out of the reporter's output
+// Models uploaded by the specs go to a folder of this run, not the user's store.
+if (!process.env.GLINT_WEB_MODEL_DIR)
+  process.env.GLINT_WEB_MODEL_DIR = fs.mkdtempSync(path.join(os.tmpdir(), 'glint-web-models-'));
+const modelDir = process.env.GLINT_WEB_MODEL_DIR;
 export const baseURL = `http://127.0.0.1:${port}`;
 
 export default defineConfig({
@@ -43,7 +49,7 @@ export default defineConfig({
     trace: 'off',
   },
   webServer: {
-    command: `exec ${JSON.stringify(binary)} serve --host 127.0.0.1 --port ${port} --web-root ${JSON.stringify(webRoot)} --workers 1 2> ${JSON.stringify(serverLog)}`,
+    command: `exec ${JSON.stringify(binary)} serve --host 127.0.0.1 --port ${port} --web-root ${JSON.stringify(webRoot)} --model-dir ${JSON.stringify(modelDir)} --workers 1 2> ${JSON.stringify(serverLog)}`,
     url: `${baseURL}/readyz`,
     timeout: 60_000,
     reuseExistingServer: false,

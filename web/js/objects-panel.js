@@ -59,7 +59,7 @@ function modelUpload(ctx) {
       upload.disabled = false;
       upload.textContent = 'Upload model…';
       upload.title = `Not uploaded: ${error.message}`;
-      ctx.errorSlots?.show?.('/objects', `Model not uploaded: ${error.message}`);
+      ctx.errorSlots?.show?.([{ pointer: '/objects', message: `Model not uploaded: ${error.message}` }]);
     }
   };
   input.onchange = () => { if (input.files?.[0]) addModelFile(input.files[0]); };
