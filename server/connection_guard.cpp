@@ -169,6 +169,7 @@ HeadCheck check_head(std::string_view bytes, const HeadLimits& limits) {
                   "Expect \"" + std::string(expect->value.substr(0, 64)) + "\" is not supported; only 100-continue");
   // A model upload's body has its own limit; every other route's, max_body.
   const bool model_upload = lines[0].starts_with("POST /v1/models ") || lines[0].starts_with("POST /v1/models?");
+  check.model_upload = model_upload;
   if (body <= (model_upload ? std::max(limits.max_body, limits.max_model_body) : limits.max_body))
     check.body_length = body;
   check.send_continue = continue_expected && check.body_length > 0;
@@ -223,10 +224,10 @@ ProblemDetails too_many_connections_problem(int max_connections) {
                       1);
 }
 
-ProblemDetails too_busy_problem(std::int64_t max_body_in_flight) {
+ProblemDetails too_busy_problem(std::int64_t budget, const char* what, const char* flag) {
   return make_problem(503, "too_busy", "Too Busy",
-                      "request bodies of " + std::to_string(max_body_in_flight) +
-                          " bytes in all are already being read or handled (--max-body-in-flight); retry shortly",
+                      std::string(what) + " of " + std::to_string(budget) +
+                          " bytes in all are already being read or handled (" + flag + "); retry shortly",
                       1);
 }
 

@@ -36,6 +36,7 @@ struct HeadCheck {
   std::int64_t body_length = 0;
   bool send_continue = false;  // the client sent Expect: 100-continue and the body is read before dispatch
   bool chunked = false;
+  bool model_upload = false;  // POST /v1/models: a file hashed and passed on, not parsed here
   // refused: what to answer (the connection closes after it).
   ProblemDetails problem;
 };
@@ -53,7 +54,9 @@ std::string refusal_response(ProblemDetails problem);
 // The problems the reactor answers on its own, with stable codes.
 ProblemDetails request_timeout_problem(const char* what, int timeout_ms);  // 408 request_timeout
 ProblemDetails too_many_connections_problem(int max_connections);      // 503 too_many_connections
-ProblemDetails too_busy_problem(std::int64_t max_body_in_flight);      // 503 too_busy
+// 503 too_busy: `what` ("request bodies") of `budget` bytes in all are in
+// flight, the budget named by `flag`.
+ProblemDetails too_busy_problem(std::int64_t budget, const char* what, const char* flag);
 ProblemDetails shutting_down_problem();                                   // 503 shutting_down
 ProblemDetails truncated_head_problem();                                  // 400 bad_request
 

@@ -39,7 +39,8 @@ struct Connection {
   std::string out;             // bytes the reactor still has to write (a refusal, 100 Continue)
   std::size_t out_at = 0;
   bool refused = false;        // `out` is a refusal: linger and close after it
-  std::int64_t body_held = 0;  // of --max-body-in-flight, from the head's end until the response
+  std::int64_t body_held = 0;  // of its budget (see bodies_held), from the head's end until the response
+  bool model_body = false;     // held against the model uploads' budget
   std::uint32_t events = 0;    // registered with epoll (0: not registered)
   std::string remote_ip = "127.0.0.1", local_ip = "127.0.0.1";
   int remote_port = 0, local_port = 0;
@@ -547,9 +548,15 @@ void HttpServer::reactor_loop() {
 
   std::unordered_map<Connection*, std::unique_ptr<Connection>> live;
   int at_pool = 0, refusing = 0;
-  std::int64_t bodies_held = 0;  // the sum of body_held: within --max-body-in-flight
+  // The sums of body_held: request bodies, which a route parses (~30x their
+  // size), within --max-body-in-flight; model uploads, hashed and passed to a
+  // worker whole, within two of the largest read (a model upload's body is
+  // read up to the larger of --max-model-bytes and --max-body, and answered
+  // 413 past --max-model-bytes by its route).
+  std::int64_t bodies_held = 0, models_held = 0;
+  const std::int64_t max_models_held = 2 * std::max(options.max_model_bytes, options.max_body);
   auto let_go = [&](Connection* c) {
-    bodies_held -= c->body_held;
+    (c->model_body ? models_held : bodies_held) -= c->body_held;
     c->body_held = 0;
   };
   bool draining = false;
@@ -636,13 +643,18 @@ void HttpServer::reactor_loop() {
       }
       // Its body is held from here until the response: a chunked one at
       // --max-body, since its length is not known before it is read.
-      std::int64_t body = check.chunked ? options.max_body : check.body_length;
-      if (body > 0 && bodies_held + body > options.max_body_in_flight) {
-        refuse(c, too_busy_problem(options.max_body_in_flight));
+      const bool model = check.model_upload;
+      std::int64_t& held = model ? models_held : bodies_held;
+      const std::int64_t budget = model ? max_models_held : options.max_body_in_flight;
+      std::int64_t body = check.chunked ? (model ? options.max_model_bytes : options.max_body) : check.body_length;
+      if (body > 0 && held + body > budget) {
+        refuse(c, model ? too_busy_problem(budget, "model uploads", "2 x the larger of --max-model-bytes and --max-body")
+                        : too_busy_problem(budget, "request bodies", "--max-body-in-flight"));
         return false;
       }
       c->body_held = body;
-      bodies_held += body;
+      c->model_body = model;
+      held += body;
       c->check = std::move(check);
       if (c->in.size() - c->check.consumed < static_cast<std::size_t>(c->check.body_length)) {
         c->state = Connection::State::body;

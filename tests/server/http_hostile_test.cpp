@@ -341,10 +341,53 @@ TEST(HttpLimits, BodiesInFlightAreBoundedInSum) {
 
   ASSERT_TRUE(first.send(body.substr(10)));
   EXPECT_EQ(status_of(first.response()), 200);
-  Raw fourth(server.port());
-  fourth.send(head + "Content-Length: 1000\r\n\r\n" + body);
-  EXPECT_EQ(status_of(fourth.response()), 200) << "the first body's bytes were given back";
+  // The first's bytes are given back once its connection is back with the
+  // reactor, just after the response: a fourth body then fits.
+  EXPECT_TRUE(eventually([&] {
+    Raw fourth(server.port());
+    fourth.send(head + "Content-Length: 1000\r\n\r\n" + body);
+    return status_of(fourth.response()) == 200;
+  }, 20s)) << "the first body's bytes were given back";
   EXPECT_GE(metrics_value(client, "glint_http_refused_total{reason=\"too_busy\"}").value_or(0), 2);
+}
+
+TEST(HttpLimits, ModelUploadsHaveABudgetOfTheirOwn) {
+  // A model upload is hashed and passed to a worker, never parsed here: it
+  // is held against twice the largest model body read (2 x 3000 here), not
+  // --max-body-in-flight, so two uploads being sent leave a third 503 while
+  // JSON bodies still pass, and a file larger than the JSON budget is taken.
+  ServerProcess server({"--workers", "1", "--max-body", "1000", "--max-body-in-flight", "1000", "--max-model-bytes",
+                        "3000", "--model-dir", ::testing::TempDir() + "glint-model-budget"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  const std::string upload = "POST /v1/models?format=obj HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: model/obj\r\n";
+  auto first = std::make_unique<Raw>(server.port()), second = std::make_unique<Raw>(server.port());
+  ASSERT_TRUE(first->send(upload + "Content-Length: 3000\r\n\r\nv 0 0 0\n"));
+  ASSERT_TRUE(second->send(upload + "Content-Length: 3000\r\n\r\nv 0 0 0\n"));
+  ASSERT_TRUE(eventually([&] {
+    Raw third(server.port());
+    third.send(upload + "Content-Length: 10\r\n\r\nv 0 0 0\n\n\n");
+    std::string response = third.response();
+    if (status_of(response) != 503) return false;  // until both heads are read
+    EXPECT_EQ(code_of(response), "too_busy") << response;
+    EXPECT_NE(body_of(response).find("model uploads of 6000 bytes"), std::string::npos) << response;
+    EXPECT_NE(body_of(response).find("--max-model-bytes"), std::string::npos) << response;
+    return true;
+  }, 20s));
+  Raw json(server.port());
+  json.send("POST /v1/render HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Type: application/json\r\n"
+            "Content-Length: 25\r\n\r\n{\"width\": 8, \"height\": 8}");
+  EXPECT_EQ(status_of(json.response()), 200) << "JSON bodies have their own budget";
+
+  first.reset();  // the two uploads end unfinished: their bytes are given back
+  second.reset();
+  std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+  obj.resize(2500, '\n');  // over the JSON budget, within the model limit
+  EXPECT_TRUE(eventually([&] {
+    Raw large(server.port());
+    large.send(upload + "Content-Length: 2500\r\n\r\n" + obj);
+    const int status = status_of(large.response());
+    return status == 201 || status == 200;
+  }, 20s));
 }
 
 TEST(HttpKeepAlive, ReusableAtTheAdvertisedTimeoutThenClosedWithAFin) {
