@@ -118,7 +118,7 @@ class ExplainRoute {
     const Scene& scene = *request.scene;
     if (std::string refusal = explain_cost_refusal(scene, static_cast<double>(service_.options.max_reference_cost));
         !refusal.empty())
-      return send_problem(res, make_problem(422, "too_costly", "Too costly", refusal));
+      return send_problem(res, make_problem(422, "reference_too_costly", "Explanation too costly", refusal));
 
     // The GL image first, through the pool (its deadline, its queue), then the explanation here.
     const Scene gl = gl_scene_for_explain(scene);

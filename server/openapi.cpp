@@ -242,7 +242,8 @@ Json paths() {
           {"415", problem_response("the body is not application/json")},
           {"422", problem_response("invalid_scene: the scene breaks the contract (pointers under /scene), x or y "
                                    "missing, not an integer, or outside the image (out_of_range at /x or /y); "
-                                   "too_costly: over --max-reference-cost")},
+                                   "reference_too_costly: the explanation itself (a ray, the triangle objects' "
+                                   "bounding volumes) over --max-reference-cost")},
           {"500", problem_response("an internal fault, such as a render worker crash")},
           {"503", response_ref("Unavailable")}}}}}};
   paths["/v1/presets"] = get_operation(

@@ -134,5 +134,24 @@ TEST_F(HttpExplain, RefusalsNameTheField) {
   expect_problem(post("/v1/explain", "{"), 400, "malformed_json");
 }
 
+// The explanation's own work (a ray, and the bounding volumes of the scene's
+// triangle objects) is done on the HTTP thread: it is held to
+// --max-reference-cost before any of it starts.
+TEST(HttpExplainCost, OverTheReferenceBudgetIsRefusedBeforeAnyWork) {
+  ServerProcess server({"--workers", "1", "--max-reference-cost", "1000"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  auto client = server.client();
+  const Json body = {{"scene", {{"width", 64}, {"height", 48}, {"objects", {{{"shape", "teapot"}}}}}}, {"x", 32}, {"y", 24}};
+  auto res = client.Post("/v1/explain", body.dump(), "application/json");
+  ASSERT_TRUE(res);
+  EXPECT_EQ(res->status, 422) << res->body;
+  const Json problem = Json::parse(res->body);
+  EXPECT_EQ(problem["code"], "reference_too_costly");
+  EXPECT_NE(problem["detail"].get<std::string>().find("--max-reference-cost"), std::string::npos) << res->body;
+  auto health = client.Get("/healthz");
+  ASSERT_TRUE(health);
+  EXPECT_EQ(health->status, 200);
+}
+
 }  // namespace
 }  // namespace glint::test
