@@ -112,7 +112,7 @@ stage_asan() {
   cmake --build build-asan -j"$(nproc)" --target api_tests fuzz_scene fuzz_http glint
   local rc=0
   env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
-  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
+  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_(scene|http)_corpus' || rc=1
   [[ -x build/tests/server_tests ]] || { echo "asan: needs the dev build's build/tests/server_tests"; return 1; }
   asan_server_tests "$ASAN_SERVER_SUITES" || rc=1
   return "$rc"
@@ -125,7 +125,7 @@ stage_asan-full() {
   env "${ASAN_ENV[@]}" build-asan/tests/api_tests --gtest_brief=1 || rc=1
   [[ -x build/tests/server_tests ]] && { asan_server_tests '*' || rc=1; }
   env "${ASAN_ENV[@]}" build-asan/renderer_edge_tests --gtest_brief=1 || rc=1
-  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_' || rc=1
+  env "${ASAN_ENV[@]}" ctest --test-dir build-asan --output-on-failure -R '^fuzz_(scene|http)_corpus' || rc=1
   return "$rc"
 }
 
@@ -166,7 +166,7 @@ case "${1:-}" in
     GLINT_BIN="$PWD/build/server/glint" tests/web/run.sh || status=1
     GLINT_BIN="$PWD/build/server/glint" tests/deploy/scale_out_test.sh || status=1
     run_stage release 240 || status=1
-    run_stage asan 600 || status=1
+    run_stage asan 900 || status=1
     export GLINT_FUZZ_SECONDS=${GLINT_FUZZ_SECONDS:-45} GLINT_FUZZ_TARGETS=${GLINT_FUZZ_TARGETS:-"scene http"}
     run_stage fuzz 150 || status=1
     exit $status

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
-#include <ranges>
 
 #include "api/classic_materials.h"
 #include "api/detail.h"
@@ -16,16 +15,28 @@ namespace {
 // At most this many of the user's material names are listed in a message.
 constexpr std::size_t kMaxNamesListed = 8;
 
+// A name, or a map entry's key (std::views::keys over a std::map does not
+// compile with clang 14 and libstdc++ 12, the asan preset's pair).
+template <class Name>
+const Name& name_of(const Name& name) {
+  return name;
+}
+template <class Key, class Value>
+const Key& name_of(const std::pair<const Key, Value>& entry) {
+  return entry.first;
+}
+
 // "\"brass\", \"steel\"", or past kMaxNamesListed "one of 20000 names:
 // \"a\", \"b\", ..., \"h\", ..." (in the range's order): bounded whatever the count.
+// Names: names, or a map whose keys are the names.
 template <class Names>
 std::string names_text(const Names& names, std::size_t count) {
   if (count == 0) return "none defined";
   std::string text = count > kMaxNamesListed ? "one of " + std::to_string(count) + " names: " : std::string();
   std::size_t listed = 0;
-  for (const auto& name : names) {
+  for (const auto& entry : names) {
     if (listed == kMaxNamesListed) return text + ", ...";
-    text += (listed++ == 0 ? "" : ", ") + json_quoted(name);
+    text += (listed++ == 0 ? "" : ", ") + json_quoted(name_of(entry));
   }
   return text;
 }
@@ -85,7 +96,7 @@ Material read_material_ref(Context& ctx, const std::string& pointer, const J& va
   const std::vector<std::string_view> classic = classic_names();
   ctx.report(pointer, "unknown_material",
              "expected the name of a material in /materials (" +
-                 names_text(std::views::keys(*defaults.materials), defaults.materials->size()) +
+                 names_text(*defaults.materials, defaults.materials->size()) +
                  ") or of a classic material (" + names_text(classic, classic.size()) +
                  "; docs/SCENE.md lists them), got " + json_quoted(name) +
                  material_suggestion(name, *defaults.materials));
