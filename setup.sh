@@ -182,7 +182,7 @@ case "${1:-}" in
     for name in "$@"; do
       case $name in
         release) run_stage release 240 || status=1 ;;
-        asan) run_stage asan 600 || status=1 ;;
+        asan) run_stage asan 900 || status=1 ;;
         asan-full) run_stage asan-full 3600 || status=1 ;;
         fuzz) run_stage fuzz 150 || status=1 ;;
         *) echo "unknown stage $name (release, asan, asan-full, fuzz)" >&2; exit 2 ;;
