@@ -14,10 +14,6 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
-void send_json(httplib::Response& res, const Json& body, const char* mime = "application/json") {
-  res.set_content(body.dump(2, ' ', false, Json::error_handler_t::replace) + "\n", mime);
-}
-
 // `glint info --json`'s document (server/cli_render.h), plus this server's
 // body limit, version and workers.
 Json service_info(const Service& service) {
@@ -48,7 +44,7 @@ void install_info_routes(httplib::Server& server, Service& service) {
                          {"title", preset.title},
                          {"description", preset.description},
                          {"href", "/v1/presets/" + preset.name}});
-    send_json(res, presets);
+    send_json(res, 200, presets);
   });
 
   server.Get("/v1/presets/([^/]+)", [](const httplib::Request& req, httplib::Response& res) {
@@ -61,17 +57,17 @@ void install_info_routes(httplib::Server& server, Service& service) {
   });
 
   server.Get("/v1/info", [&service](const httplib::Request&, httplib::Response& res) {
-    send_json(res, service_info(service));
+    send_json(res, 200, service_info(service));
   });
 
   server.Get("/healthz", [](const httplib::Request&, httplib::Response& res) {
-    send_json(res, {{"status", "ok"}});
+    send_json(res, 200, Json{{"status", "ok"}});
   });
 
   server.Get("/readyz", [&service](const httplib::Request&, httplib::Response& res) {
     GaugeSnapshot gauges = service.gauges();
     if (service.pool->ready()) {
-      send_json(res, {{"status", "ready"}, {"workers", gauges.workers}, {"workersReady", gauges.workers_ready}});
+      send_json(res, 200, Json{{"status", "ready"}, {"workers", gauges.workers}, {"workersReady", gauges.workers_ready}});
       return;
     }
     send_problem(res, make_problem(503, "not_ready", "Not ready",
@@ -86,7 +82,7 @@ void install_info_routes(httplib::Server& server, Service& service) {
   });
 
   server.Get("/openapi.json", [&service](const httplib::Request&, httplib::Response& res) {
-    send_json(res, openapi_document(service.limits(), service.options.max_body), "application/json");
+    send_json(res, 200, openapi_document(service.limits(), service.options.max_body), "application/json");
   });
 }
 

@@ -17,11 +17,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-void send_json(httplib::Response& res, int status, const Json& body) {
-  res.status = status;
-  res.set_content(body.dump(2, ' ', false, Json::error_handler_t::replace) + "\n", "application/json");
-}
-
 bool store_ready(const Service& service, httplib::Response& res) {
   if (service.models) return true;
   send_problem(res, make_problem(503, "model_store_unavailable", "Model store unavailable",
@@ -134,7 +129,7 @@ void install_model_routes(httplib::Server& server, Service& service) {
     if (!store_ready(service, res)) return;
     Json models = Json::array();
     for (const ModelInfo& info : service.models->list()) models.push_back(info_json(info));
-    send_json(res, 200, {{"models", models},
+    send_json(res, 200, Json{{"models", models},
                          {"storeBytes", service.models->bytes()},
                          {"maxStoreBytes", service.models->max_bytes()}});
   });

@@ -29,6 +29,14 @@ RequestContext& current_request();
 // Writes the problem as the response: status, body, Retry-After.
 void send_problem(httplib::Response& res, ProblemDetails problem);
 
+// Writes a JSON document (nlohmann::json or ordered_json) as the response,
+// indented as every JSON route answers, invalid UTF-8 replaced.
+template <class Json>
+void send_json(httplib::Response& res, int status, const Json& body, const char* mime = "application/json") {
+  res.status = status;
+  res.set_content(body.dump(2, ' ', false, Json::error_handler_t::replace) + "\n", mime);
+}
+
 // Closes the connection after this response, for when a request body is
 // left unread on the socket (too large, wrong type, wrong route): the rest of
 // it must not be parsed as further requests. Sends "Connection: close"; the
