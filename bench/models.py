@@ -14,6 +14,11 @@ One run, each time the median of --repeat where repeating makes sense; quote
 ratios, not absolutes (a shared machine).
 
   python3 bench/models.py --glint build/server/glint [--repeat 3]
+
+--baseline OTHER_GLINT also starts that build's server on the same store
+and, for each model, sends "another view" requests to the two in turn (A B
+B A ...), printing both medians and their ratio: a change's effect on the
+render path measured side by side in one run.
 """
 import argparse
 import json
@@ -92,19 +97,28 @@ def main():
     parser.add_argument("--glint", default="build/server/glint")
     parser.add_argument("--repeat", type=int, default=3)
     parser.add_argument("--grid", type=int, default=708, help="n: 2n^2 triangles (708: 1.0M)")
+    parser.add_argument("--baseline", help="another glint binary to compare another view's time with, side by side")
     args = parser.parse_args()
     work = tempfile.mkdtemp(prefix="glint-bench-models-")
     model_dir = os.path.join(work, "models")
-    server = subprocess.Popen([args.glint, "serve", "--port", "0", "--workers", "1", "--model-dir", model_dir,
-                               "--max-model-bytes", str(1 << 30), "--deadline-ms", "600000"],
-                              stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
-    try:
-        port = int(re.search(r":(\d+) with", server.stdout.readline()).group(1))
-        base = "http://127.0.0.1:%d" % port
+    servers = []
+
+    def start(glint):
+        server = subprocess.Popen([glint, "serve", "--port", "0", "--workers", "1", "--model-dir", model_dir,
+                                   "--max-model-bytes", str(1 << 30), "--deadline-ms", "600000"],
+                                  stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        servers.append(server)
+        url = "http://127.0.0.1:%d" % int(re.search(r":(\d+) with", server.stdout.readline()).group(1))
         for _ in range(600):
-            if request(base + "/readyz")[0] == 200:
+            if request(url + "/readyz")[0] == 200:
                 break
             time.sleep(0.1)
+        return url
+
+    try:
+        base = start(args.glint)
+        other = start(args.baseline) if args.baseline else None
+        side_by_side = []
         verts, tris = grid(args.grid)
         files = [("Wuson OBJ", open(WUSON, "rb").read(), "model/obj")] if os.path.exists(WUSON) else []
         files += [("grid %d tris, binary STL" % len(tris), binary_stl(verts, tris), "model/stl"),
@@ -129,9 +143,23 @@ def main():
             store = sum(os.path.getsize(os.path.join(model_dir, hexid + ext)) for ext in (".orig", ".mesh", ".json"))
             print("| %s | %.1f | %.0f | %.1f | %.0f | %.1f | %.0f | %.1f |" % (
                 name, len(data) / 1e6, upload_ms, again, first, cached, median([v[2] for v in views]), store / 1e6))
+            if other:
+                times = {base: [], other: []}
+                for k in range(2 * args.repeat + 1):
+                    for url in ((base, other) if k % 2 else (other, base)):
+                        status, _, ms = request(url + "/v1/render", scene(info["id"], [-0.1 * (k + 1), 0.5, 3]),
+                                                "application/json")
+                        if status == 200:
+                            times[url].append(ms)
+                side_by_side.append((name, median(times[base]), median(times[other])))
+        if side_by_side:
+            print("\n| model | another view ms, --glint | --baseline | glint / baseline |\n|---|---|---|---|")
+            for name, ours, theirs in side_by_side:
+                print("| %s | %.1f | %.1f | %.2f |" % (name, ours, theirs, ours / theirs))
     finally:
-        server.terminate()
-        server.wait(timeout=60)
+        for server in servers:
+            server.terminate()
+            server.wait(timeout=60)
         shutil.rmtree(work, ignore_errors=True)
 
 

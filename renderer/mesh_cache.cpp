@@ -3,6 +3,8 @@
 #include <cstring>
 #include <sstream>
 
+#include "renderer/error.h"
+#include "renderer/model_store.h"
 #include "renderer/sha256.h"
 #include "renderer/shapes.h"
 
@@ -58,6 +60,7 @@ std::string shape_cache_key(const Shape& s) {
       << ',' << s.inner_radius << ',' << s.outer_radius << ',' << s.slices << ',' << s.stacks << ','
       << s.sides << ',' << s.rings << ',' << s.loops << ',' << s.subdivisions[0] << ','
       << s.subdivisions[1];
+  if (s.kind == ShapeKind::model) key << ":model:" << s.model;
   if (s.kind == ShapeKind::mesh) {
     // SHA-256 of the arrays with their lengths: a collision, which would draw
     // one scene's geometry under another's ETag, cannot be built on purpose
@@ -74,12 +77,19 @@ std::string shape_cache_key(const Shape& s) {
   return key.str();
 }
 
+Shape MeshCache::load_model(const std::string& id) {
+  std::optional<ModelMesh> mesh = load_model_ ? load_model_(id) : std::nullopt;
+  if (!mesh) throw Error("the model " + id + " is not stored (removed or evicted, or no model store)");
+  ++model_loads_;
+  return model_mesh_shape(*mesh);
+}
+
 MeshCache::MeshCache(std::size_t byte_budget) : meshes_(byte_budget, [](GpuMesh& mesh) { release(mesh); }) {}
 
 const GpuMesh& MeshCache::get(const Shape& shape) {
   std::string key = shape_cache_key(shape);
   if (const GpuMesh* found = meshes_.find(key)) return *found;
-  GpuMesh mesh = upload(tessellate(shape));
+  GpuMesh mesh = upload(tessellate(shape.kind == ShapeKind::model ? load_model(shape.model) : shape));
   ++uploads_;
   if (mesh.bytes <= meshes_.max_bytes()) return *meshes_.insert(key, mesh, mesh.bytes);
   return oversized_.emplace_back(mesh);

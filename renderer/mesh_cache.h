@@ -11,6 +11,7 @@
 #include "api/scene.h"
 #include "renderer/gl.h"
 #include "renderer/lru_cache.h"
+#include "renderer/model_import.h"
 
 namespace glint {
 
@@ -21,7 +22,8 @@ struct GpuMesh {
 };
 
 // The shape's identity for caching: its kind and the parameters of that kind
-// (a mesh by a hash of its arrays).
+// (a mesh by a hash of its arrays, a model by its id: the id is the hash of
+// its file, whose import is its mesh).
 std::string shape_cache_key(const Shape& shape);
 
 class MeshCache {
@@ -35,16 +37,22 @@ class MeshCache {
 
   // Tessellates and uploads on a miss. The mesh stays valid until the next
   // get() (GL defers the deletion of buffers a queued draw still reads).
+  // A "model" shape is loaded through the model loader on a miss only; with
+  // no loader, or a model it does not find, get() throws glint::Error.
   const GpuMesh& get(const Shape& shape);
+  void set_model_loader(ModelLoader loader) { load_model_ = std::move(loader); }
+  std::uint64_t model_loads() const { return model_loads_; }
   void end_frame();  // releases the meshes too large to keep
   std::uint64_t uploads() const { return uploads_; }
   std::size_t bytes() const { return meshes_.bytes(); }
   std::size_t max_bytes() const { return meshes_.max_bytes(); }
 
  private:
+  Shape load_model(const std::string& id);
   LruCache<std::string, GpuMesh> meshes_;
   std::list<GpuMesh> oversized_;  // drawn this frame, not kept
-  std::uint64_t uploads_ = 0;
+  std::uint64_t uploads_ = 0, model_loads_ = 0;
+  ModelLoader load_model_;
 };
 
 }  // namespace glint

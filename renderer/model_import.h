@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -57,5 +58,8 @@ ModelImport import_model(std::string_view bytes, std::optional<ModelFormat> form
 
 // The bounds of the positions; zero for none.
 void mesh_bounds(const ModelMesh& mesh, glm::dvec3& bounds_min, glm::dvec3& bounds_max);
+
+// A stored model's mesh by its id, or nullopt when it is not stored.
+using ModelLoader = std::function<std::optional<ModelMesh>(const std::string& id)>;
 
 }  // namespace glint

@@ -268,27 +268,57 @@ std::optional<ModelInfo> info_from_json(const nlohmann::json& json) {
   }
 }
 
+namespace {
+
+// fit's matrix (the model centred and scaled into the unit sphere) as the
+// transform's last step, so it acts first, in model space.
+void append_fit(Object& object, const glm::dvec3& bounds_min, const glm::dvec3& bounds_max) {
+  const glm::dmat4 m = fit_matrix(bounds_min, bounds_max);
+  TransformStep step;
+  step.kind = TransformStep::Kind::matrix;
+  for (int column = 0; column < 4; ++column)
+    for (int row = 0; row < 4; ++row) step.values[static_cast<std::size_t>(column * 4 + row)] = m[column][row];
+  object.transform.push_back(step);
+}
+
+[[noreturn]] void no_longer_stored(const std::string& id) {
+  throw Error("the model " + id + " is no longer stored (removed or evicted)");
+}
+
+}  // namespace
+
+Shape model_mesh_shape(const ModelMesh& mesh) {
+  Shape shape = default_shape(ShapeKind::mesh);
+  shape.positions.assign(mesh.positions.begin(), mesh.positions.end());
+  shape.normals.assign(mesh.normals.begin(), mesh.normals.end());
+  shape.indices = mesh.indices;
+  return shape;
+}
+
 Scene with_model_meshes(const Scene& scene, const ModelLoader& load) {
   Scene out = scene;
   for (Object& object : out.objects) {
     if (object.shape.kind != ShapeKind::model) continue;
     const std::optional<ModelMesh> mesh = load(object.shape.model);
-    if (!mesh) throw Error("the model " + object.shape.model + " is no longer stored (removed or evicted)");
+    if (!mesh) no_longer_stored(object.shape.model);
     const bool fit = object.shape.fit;
-    Shape shape = default_shape(ShapeKind::mesh);
-    shape.positions.assign(mesh->positions.begin(), mesh->positions.end());
-    shape.normals.assign(mesh->normals.begin(), mesh->normals.end());
-    shape.indices = mesh->indices;
-    object.shape = std::move(shape);
+    object.shape = model_mesh_shape(*mesh);
     if (!fit) continue;
     glm::dvec3 bounds_min, bounds_max;
     mesh_bounds(*mesh, bounds_min, bounds_max);
-    const glm::dmat4 m = fit_matrix(bounds_min, bounds_max);
-    TransformStep step;
-    step.kind = TransformStep::Kind::matrix;
-    for (int column = 0; column < 4; ++column)
-      for (int row = 0; row < 4; ++row) step.values[static_cast<std::size_t>(column * 4 + row)] = m[column][row];
-    object.transform.push_back(step);
+    append_fit(object, bounds_min, bounds_max);
+  }
+  return out;
+}
+
+Scene with_model_fits(const Scene& scene, const ModelCatalog& catalog) {
+  Scene out = scene;
+  for (Object& object : out.objects) {
+    if (object.shape.kind != ShapeKind::model || !object.shape.fit) continue;
+    const std::optional<ModelInfo> info = catalog.find(object.shape.model);
+    if (!info) no_longer_stored(object.shape.model);
+    append_fit(object, info->bounds_min, info->bounds_max);
+    object.shape.fit = false;  // applied: with_model_meshes() must not apply it again
   }
   return out;
 }

@@ -66,8 +66,17 @@ class ModelStore : public ModelCatalog {
 // with fit's matrix appended to its transform (acting first, in model space);
 // the rest is unchanged. `load` returns a model's mesh or nullopt; an id it
 // does not find throws glint::Error (the model was removed after validation).
-using ModelLoader = std::function<std::optional<ModelMesh>(const std::string& id)>;
 Scene with_model_meshes(const Scene& scene, const ModelLoader& load);
+
+// The GL renderer's way: each "model" object stays a model (the renderer's
+// mesh cache loads it by its id, only when its buffers are not already
+// there: Renderer::set_model_loader) and gets fit's matrix from the
+// catalog's bounds, the same matrix with_model_meshes() appends (and fit
+// false: it is applied). An id the catalog does not find throws glint::Error.
+Scene with_model_fits(const Scene& scene, const ModelCatalog& catalog);
+
+// The stored model as the scene's "mesh" shape that draws it.
+Shape model_mesh_shape(const ModelMesh& mesh);
 
 ModelInfo describe_model(const std::string& id, std::string_view file_bytes, ModelFormat format,
                          const ModelMesh& mesh);

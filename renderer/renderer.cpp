@@ -14,6 +14,7 @@
 #include "renderer/framebuffer.h"
 #include "renderer/gl.h"
 #include "renderer/mesh_cache.h"
+#include "renderer/model_store.h"
 #include "renderer/programs.h"
 #include "api/detail.h"
 #include "renderer/reference_renderer.h"
@@ -182,6 +183,7 @@ struct Renderer::Impl {
   ProgramCache programs;
   MeshCache meshes;
   FramebufferCache framebuffers;
+  ModelLoader load_model;  // for reference renders (the mesh cache has its own)
   bool uber_shader;
 
   explicit Impl(const RendererOptions& options)
@@ -326,7 +328,10 @@ Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point
   if (scene.renderer == RendererKind::reference) {
     // The exact CPU ray caster: no GL, the same Image.
     const auto start = Clock::now();
-    Image image = render_reference(scene, {.deadline = deadline});
+    const bool models = std::any_of(scene.objects.begin(), scene.objects.end(),
+                                    [](const Object& object) { return object.shape.kind == ShapeKind::model; });
+    Image image = render_reference(models ? with_model_meshes(scene, impl_->load_model) : scene,
+                                   {.deadline = deadline});
     out.timings.render_ms = ms_since(start);
     return image;
   }
@@ -348,11 +353,17 @@ WarmUpStats Renderer::warm_up() {
   return stats;
 }
 
+void Renderer::set_model_loader(ModelLoader loader) {
+  impl_->load_model = loader;
+  impl_->meshes.set_model_loader(std::move(loader));
+}
+
 CacheStats Renderer::cache_stats() const {
   CacheStats stats;
   stats.program_compilations = impl_->programs.compilations();
   stats.programs = impl_->programs.size();
   stats.mesh_uploads = impl_->meshes.uploads();
+  stats.model_loads = impl_->meshes.model_loads();
   stats.framebuffer_creations = impl_->framebuffers.creations();
   return stats;
 }

@@ -11,6 +11,7 @@
 #include "api/limits.h"
 #include "api/scene.h"
 #include "renderer/clock.h"
+#include "renderer/model_import.h"
 
 namespace glint {
 
@@ -33,6 +34,7 @@ struct CacheStats {
   std::uint64_t program_compilations = 0;  // programs compiled and linked
   std::size_t programs = 0;                // held now
   std::uint64_t mesh_uploads = 0;          // meshes tessellated into new buffers
+  std::uint64_t model_loads = 0;           // of which stored models read through the loader
   std::uint64_t framebuffer_creations = 0;
 };
 
@@ -104,6 +106,12 @@ class Renderer {
   // shade model, drawn at the default size (its framebuffer stays cached).
   // Call before reporting ready. Throws glint::Error.
   WarmUpStats warm_up();
+
+  // Where "model" shapes come from (the model store's load_mesh): the GL
+  // path loads a model only when its buffers are not cached already, by its
+  // id; a reference render loads every model it draws. A scene with models
+  // needs one, and with_model_fits() (renderer/model_store.h) applied.
+  void set_model_loader(ModelLoader loader);
 
   CacheStats cache_stats() const;
 

@@ -657,6 +657,9 @@ void HttpServer::reactor_loop() {
       held += body;
       c->check = std::move(check);
       if (c->in.size() - c->check.consumed < static_cast<std::size_t>(c->check.body_length)) {
+        // Its whole length at once (within the budget just taken): no
+        // regrowth and re-copy of a large body as it arrives.
+        c->in.reserve(c->check.consumed + static_cast<std::size_t>(c->check.body_length));
         c->state = Connection::State::body;
         c->deadline = now + body_timeout;
         if (c->check.send_continue && c->in.size() == c->check.consumed) {

@@ -2,6 +2,8 @@
 // The HTTP process never parses a model: it hashes the bytes, answers a file
 // it already stores, and sends a new one to a worker (server/worker_main.cpp),
 // which imports it with Assimp and writes it to the shared store.
+#include <algorithm>
+#include <cstdint>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -52,9 +54,14 @@ std::optional<std::string> requested_format(const httplib::Request& req, httplib
   return std::string();
 }
 
-std::optional<std::string> read_model_body(const httplib::ContentReader& reader, httplib::Response& res,
-                                           std::int64_t limit) {
+std::optional<std::string> read_model_body(const httplib::Request& req, const httplib::ContentReader& reader,
+                                           httplib::Response& res, std::int64_t limit) {
   std::string body;
+  // Content-Length, already held to the limit by the reactor: one allocation,
+  // not a regrowth (and a copy of everything so far) at each doubling.
+  if (req.has_header("Content-Length"))
+    body.reserve(static_cast<std::size_t>(std::min<std::uint64_t>(
+        req.get_header_value<std::uint64_t>("Content-Length"), static_cast<std::uint64_t>(limit))));
   bool too_large = false;
   const bool read = reader([&](const char* data, std::size_t length) {
     if (static_cast<std::int64_t>(body.size() + length) > limit) return !(too_large = true);
@@ -104,7 +111,7 @@ void post_model(Service& service, const httplib::Request& req, httplib::Response
   if (!store_ready(service, res)) return close_after(res);
   const std::optional<std::string> format = requested_format(req, res);
   if (!format) return close_after(res);
-  const std::optional<std::string> body = read_model_body(reader, res, service.options.max_model_bytes);
+  std::optional<std::string> body = read_model_body(req, reader, res, service.options.max_model_bytes);
   if (!body) return;
   const std::string id = ModelStore::id_of(*body);
   if (std::optional<ModelInfo> stored = service.models->find(id)) {  // the same bytes: the same model
@@ -113,7 +120,7 @@ void post_model(Service& service, const httplib::Request& req, httplib::Response
   }
   protocol::ImportRequest request;
   request.format = *format;
-  request.file_bytes = *body;
+  request.file_bytes = std::move(*body);
   request.max_vertices = request.max_triangles = service.options.max_triangles;
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(service.options.deadline_ms);
   answer_import(service, res, service.pool->import_model(std::move(request), deadline));

@@ -41,12 +41,12 @@ Limits trusted_limits(const Renderer& renderer) {
   return limits;
 }
 
-// The store's models as the renderer draws them: meshes (a model removed
-// since the HTTP process validated the scene is a render_failed).
+// The store's models as the renderer draws them: fit applied from the
+// store's bounds; the renderer reads a model's mesh only when its buffers are
+// not cached already (a model removed since the HTTP process validated the
+// scene is a render_failed).
 Scene drawable(const Scene& scene, const ModelStore* store) {
-  return with_model_meshes(scene, [&](const std::string& id) {
-    return store != nullptr ? store->load_mesh(id) : std::nullopt;
-  });
+  return store != nullptr ? with_model_fits(scene, *store) : scene;
 }
 
 protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits, const ModelStore* store,
@@ -196,6 +196,7 @@ int run_worker_command(int argc, char** argv) {
     return 1;
   }
   const std::unique_ptr<ModelStore> store = open_store(argc, argv);
+  if (store) renderer->set_model_loader([&store](const std::string& id) { return store->load_mesh(id); });
   Limits limits = trusted_limits(*renderer);
   limits.models = store.get();
   try {
