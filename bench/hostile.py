@@ -23,13 +23,17 @@ Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 """
 import argparse
 import functools
+import hashlib
 import json
+import math
 import multiprocessing
 import os
 import re
 import socket
 import statistics
+import struct
 import sys
+import tempfile
 import threading
 import time
 import urllib.parse
@@ -323,6 +327,74 @@ def case_reference4096(port):
     return status, ended
 
 
+# ---------------------------------------------------------------- models
+
+def grid_triangles(n):
+    """A height field of n x n quads: its vertices and 2n^2 triangles."""
+    verts = [(-1 + 2 * i / n, -1 + 2 * j / n, 0.2 * math.sin(6 * i / n) * math.cos(6 * j / n))
+             for j in range(n + 1) for i in range(n + 1)]
+    tris = []
+    for j in range(n):
+        for i in range(n):
+            a = j * (n + 1) + i
+            tris += [(a, a + 1, a + n + 2), (a, a + n + 2, a + n + 1)]
+    return verts, tris
+
+
+@functools.cache
+def obj_64mib():
+    """An OBJ text just under --max-model-bytes' default (64 MiB): 1.8M triangles."""
+    verts, tris = grid_triangles(935)
+    text = "".join("v %.6f %.6f %.6f\n" % v for v in verts)
+    text += "".join("f %d %d %d\n" % (a + 1, b + 1, c + 1) for a, b, c in tris)
+    assert len(text) < 64 * MIB, len(text)
+    return text.encode()
+
+
+@functools.cache
+def stl_64mib():
+    """A binary STL just under 64 MiB: 1.34M triangles, its vertices shared."""
+    verts, tris = grid_triangles(818)
+    pack = struct.Struct("<12fH").pack
+    out = bytearray(b"glint hostile grid".ljust(80, b" ")) + struct.pack("<I", len(tris))
+    for a, b, c in tris:
+        out += pack(0, 0, 0, *verts[a], *verts[b], *verts[c], 0)
+    assert len(out) < 64 * MIB, len(out)
+    return bytes(out)
+
+
+def post_model(body, content_type):
+    return (b"POST /v1/models HTTP/1.1\r\nHost: x\r\nContent-Type: " + content_type.encode() +
+            b"\r\nContent-Length: " + str(len(body)).encode() + b"\r\nConnection: close\r\n\r\n" + body)
+
+
+def case_model(make, content_type, what):
+    def run(port):
+        body = make()
+        status, _, ended = exchange(port, post_model(body, content_type), timeout=120, limit=MIB)
+        return status, f"{len(body) / MIB:.1f} MiB file, {ended}"
+    run.__doc__ = what
+    run.prepare = lambda port: make()
+    return run
+
+
+def case_explain_model(port):
+    """/v1/explain of the 1.8M-triangle OBJ drawn twice (3.6M of the 4M triangles allowed)."""
+    model = "sha256:" + hashlib.sha256(obj_64mib()).hexdigest()
+    scene = sphere(256, objects=[{"shape": "model", "model": model},
+                                 {"shape": "model", "model": model, "transform": [{"translate": [0, 0, -0.5]}]}])
+    body = dumps({"scene": scene, "x": 128, "y": 128})
+    status, got, ended = exchange(port, post_json("/v1/explain", body), timeout=120, limit=4 * MIB)
+    return status, f"{got / 1e3:.0f} KB answer, {ended}"
+
+
+def prepare_explain_model(port):
+    exchange(port, post_model(obj_64mib(), "model/obj"), timeout=120, limit=MIB)  # stored (200 if already)
+
+
+case_explain_model.prepare = prepare_explain_model
+
+
 def answered(socks, wait=0.2):
     """How many of the sockets have something to read (an answer); closes them."""
     count = 0
@@ -491,6 +563,9 @@ CASES = {
     "problems-60k": case_many_problems,
     "connections-3000": case_connections,
     "uri-64KiB": case_long_url_query,
+    "model-obj-64MiB": case_model(obj_64mib, "model/obj", "POST /v1/models of a 64 MiB OBJ (1.8M triangles)."),
+    "model-stl-64MiB": case_model(stl_64mib, "model/stl", "POST /v1/models of a 64 MiB binary STL (1.34M triangles)."),
+    "explain-3.6M-triangles": case_explain_model,
 }
 
 
@@ -589,7 +664,8 @@ def main():
     parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --)")
     args = parser.parse_args()
     names = args.only.split(",") if args.only else list(CASES)
-    server = Server(args.glint, ["--workers", "2"] + args.serve_args, "hostile")
+    model_dir = tempfile.TemporaryDirectory(prefix="glint-hostile-models-")
+    server = Server(args.glint, ["--workers", "2", "--model-dir", model_dir.name] + args.serve_args, "hostile")
     rows = []
     try:
         before = normal_load(server.port)

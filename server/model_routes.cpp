@@ -123,6 +123,13 @@ void post_model(Service& service, const httplib::Request& req, httplib::Response
   request.file_bytes = std::move(*body);
   request.max_vertices = request.max_triangles = service.options.max_triangles;
   const Clock::time_point deadline = Clock::now() + std::chrono::milliseconds(service.options.deadline_ms);
+  // One import at a time: each may take --max-import-memory. The next waits
+  // for it within its own deadline.
+  std::unique_lock importing(service.importing, std::defer_lock);
+  if (!importing.try_lock_until(deadline))
+    return send_problem(res, make_problem(503, "too_busy", "Service Unavailable",
+                                          "another model import ran past this one's deadline (--deadline-ms); "
+                                          "imports run one at a time, each held to --max-import-memory"));
   answer_import(service, res, service.pool->import_model(std::move(request), deadline));
 }
 

@@ -133,6 +133,9 @@ const std::vector<Flag>& flags() {
        integer(&ServeOptions::max_model_bytes, 1, std::int64_t{1} << 31)},
       {"model-store-bytes", "bytes the model store keeps; least recently used out past it (default 1073741824)",
        integer(&ServeOptions::model_store_bytes, 1, std::int64_t{1} << 50)},
+      {"max-import-memory", "bytes one model import may allocate (one import at a time); past it 422 "
+                            "import_memory_exceeded (default 2147483648)",
+       integer(&ServeOptions::max_import_memory, std::int64_t{16} << 20, std::int64_t{1} << 40)},
   };
   return kFlags;
 }

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "renderer/image_io.h"
+#include "server/import_child.h"
 
 namespace glint {
 
@@ -59,6 +60,9 @@ struct ServeOptions {
   std::string model_dir;
   std::int64_t max_model_bytes = std::int64_t{64} << 20;
   std::int64_t model_store_bytes = std::int64_t{1} << 30;
+  // What one import may add to its process's memory (server/import_child.h);
+  // imports run one at a time per server. Past it: 422 import_memory_exceeded.
+  std::int64_t max_import_memory = kDefaultMaxImportMemory;
 };
 
 struct OptionsHelp {};  // --help was asked for

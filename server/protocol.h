@@ -8,6 +8,7 @@
 // exactly one response frame; a worker handles one request at a time.
 #pragma once
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -62,6 +63,12 @@ struct Frame {
   MessageType type;
   std::string payload;
 };
+
+// The clock of deadline_unix_ms: shared by processes, unlike the steady one.
+inline std::int64_t unix_ms_now() {
+  return std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::system_clock::now().time_since_epoch())
+      .count();
+}
 
 // 1 GiB: a 4096x4096 float RGBA image is 256 MiB before compression.
 inline constexpr std::uint32_t kMaxFrameBytes = 1u << 30;

@@ -67,7 +67,10 @@ int run_serve_command(int argc, char** argv) {
   }
   WorkerPoolOptions pool_options{.workers = service.options.workers,
                                  .queue_capacity = static_cast<std::size_t>(service.options.queue)};
-  if (service.models) pool_options.arguments.insert(pool_options.arguments.end(), {"--model-dir", service.models->directory()});
+  if (service.models)
+    pool_options.arguments.insert(pool_options.arguments.end(),
+                                  {"--model-dir", service.models->directory(), "--max-import-memory",
+                                   std::to_string(service.options.max_import_memory)});
   service.pool = std::make_unique<WorkerPool>(pool_options);
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "
             << counted(service.options.workers, "render worker") << std::endl;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <mutex>
 #include <string>
 
 #include "api/limits.h"
@@ -29,6 +30,8 @@ struct Service {
   // (said on stderr; /v1/models answers 503).
   std::unique_ptr<ModelStore> models = open_model_store(options);
   static std::unique_ptr<ModelStore> open_model_store(const ServeOptions& options);
+  // Held by the one import running (each may take --max-import-memory).
+  std::timed_mutex importing;
 
   // The validator's limits: the flags, narrowed by what the GL reported.
   Limits limits() const;

@@ -20,16 +20,13 @@
 #include "renderer/model_store.h"
 #include "renderer/reference_renderer.h"
 #include "renderer/renderer.h"
+#include "server/import_child.h"
 #include "server/protocol.h"
 
 namespace glint {
 namespace {
 
-std::int64_t unix_ms_now() {
-  return std::chrono::duration_cast<std::chrono::milliseconds>(
-             std::chrono::system_clock::now().time_since_epoch())
-      .count();
-}
+using protocol::unix_ms_now;
 
 // The HTTP process validated the scene against its (narrower) limits before
 // sending it; here it is only re-read, so only GL's own limits apply.
@@ -106,45 +103,6 @@ std::string encode_response(const protocol::RenderResponse& response) {
   return protocol::encode(failed);
 }
 
-// Untrusted bytes through Assimp: here, in a worker, never in the HTTP
-// process. A crash costs this worker (replaced) and this request only.
-protocol::RenderResponse import_one(ModelStore* store, const protocol::ImportRequest& request) {
-  protocol::RenderResponse response;
-  response.id = request.id;
-  if (request.deadline_unix_ms != 0 && unix_ms_now() > request.deadline_unix_ms) {
-    response.status = protocol::RenderStatus::too_late;
-    return response;
-  }
-  nlohmann::json answer;
-  const auto problem = [&](std::string code, std::string message) {
-    answer = {{"problem", {{"code", std::move(code)}, {"message", std::move(message)}}}};
-  };
-  const std::optional<ModelFormat> format =
-      request.format.empty() ? std::nullopt : format_from_name(request.format);
-  if (store == nullptr) {
-    problem("no_model_store", "this worker has no model directory");
-  } else if (!request.format.empty() && !format) {
-    problem("unsupported_format", "expected one of " + format_names() + ", got " + request.format);
-  } else {
-    const ModelImport imported =
-        import_model(request.file_bytes, format, ModelImportLimits{request.max_vertices, request.max_triangles});
-    if (!imported.mesh) {
-      problem(imported.code, imported.message);
-    } else {
-      try {
-        answer = {{"model", info_json(store->put(request.file_bytes, imported.format, *imported.mesh))}};
-      } catch (const std::exception& error) {
-        response.status = protocol::RenderStatus::render_failed;
-        response.error = error.what();
-        return response;
-      }
-    }
-  }
-  const std::string text = answer.dump();
-  response.image.assign(text.begin(), text.end());
-  return response;
-}
-
 // `glint worker [--model-dir DIR]`: the store it reads models from and
 // writes imports to; none given: no models.
 std::unique_ptr<ModelStore> open_store(int argc, char** argv) {
@@ -157,6 +115,13 @@ std::unique_ptr<ModelStore> open_store(int argc, char** argv) {
     }
   }
   return nullptr;
+}
+
+// `--NAME N` among the worker's arguments, else `fallback`.
+std::int64_t flag_value(int argc, char** argv, std::string_view name, std::int64_t fallback) {
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string_view(argv[i]) == name) return std::strtoll(argv[i + 1], nullptr, 10);
+  return fallback;
 }
 
 }  // namespace
@@ -196,6 +161,7 @@ int run_worker_command(int argc, char** argv) {
     return 1;
   }
   const std::unique_ptr<ModelStore> store = open_store(argc, argv);
+  const std::int64_t max_import_memory = flag_value(argc, argv, "--max-import-memory", kDefaultMaxImportMemory);
   if (store) renderer->set_model_loader([&store](const std::string& id) { return store->load_mesh(id); });
   Limits limits = trusted_limits(*renderer);
   limits.models = store.get();
@@ -203,7 +169,7 @@ int run_worker_command(int argc, char** argv) {
     while (std::optional<protocol::Frame> frame = protocol::read_frame(kWorkerFd)) {
       protocol::RenderResponse response =
           frame->type == protocol::MessageType::import_request
-              ? import_one(store.get(), protocol::decode_import_request(frame->payload))
+              ? import_in_child(store.get(), protocol::decode_import_request(frame->payload), max_import_memory)
               : render_one(*renderer, limits, store.get(), protocol::decode_render_request(frame->payload));
       if (!protocol::write_frame(kWorkerFd, encode_response(response))) break;
     }

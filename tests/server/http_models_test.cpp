@@ -207,6 +207,64 @@ TEST(HttpModelLimits, FileBytesAndTrianglesAreProblems) {
   fs::remove_all(dir);
 }
 
+// A height field of n x n quads as OBJ text: 2n^2 triangles.
+std::string grid_obj(int n) {
+  std::string text;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i)
+      text += "v " + std::to_string(i) + " " + std::to_string(j) + " " + std::to_string((i * j) % 7) + "\n";
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i + 1, b = a + 1, c = a + n + 2, d = a + n + 1;
+      text += "f " + std::to_string(a) + " " + std::to_string(b) + " " + std::to_string(c) + "\n";
+      text += "f " + std::to_string(a) + " " + std::to_string(c) + " " + std::to_string(d) + "\n";
+    }
+  return text;
+}
+
+// The import runs in a child of the worker held to --max-import-memory: past
+// it the upload is a clear 422, the worker is not lost, the next file imports.
+TEST(HttpModelLimits, AnImportPastItsMemoryIsAProblemAndTheWorkerStays) {
+  const std::string dir = temp_model_dir("memory");
+  ServerProcess server({"--workers", "1", "--model-dir", dir, "--max-import-memory", std::to_string(16 << 20)});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  auto client = server.client();
+  client.set_read_timeout(60);
+  const std::string big = grid_obj(400);  // 320,000 triangles, ~7 MB: Assimp needs ~250 MB for it
+  auto refused = client.Post("/v1/models", big, "model/obj");
+  ASSERT_TRUE(refused);
+  EXPECT_EQ(refused->status, 422) << refused->body;
+  const Json problem = Json::parse(refused->body);
+  EXPECT_EQ(problem["code"], "import_memory_exceeded");
+  EXPECT_NE(problem["detail"].get<std::string>().find("--max-import-memory"), std::string::npos);
+  auto small = client.Post("/v1/models", grid_obj(4), "model/obj");
+  ASSERT_TRUE(small);
+  EXPECT_EQ(small->status, 201) << small->body;
+  EXPECT_EQ(Json::parse(small->body)["triangles"], 32);
+  EXPECT_EQ(metrics_value(client, "glint_worker_restarts_total"), 0.0);
+  // Nothing of the refused file was stored.
+  auto listed = client.Get("/v1/models");
+  ASSERT_TRUE(listed && listed->status == 200);
+  EXPECT_EQ(Json::parse(listed->body)["models"].size(), 1u);
+  server.stop(SIGTERM);
+  fs::remove_all(dir);
+}
+
+// The same file with the default budget imports: the budget is what refused it.
+TEST(HttpModelLimits, TheDefaultImportBudgetTakesTheSameFile) {
+  const std::string dir = temp_model_dir("memory-default");
+  ServerProcess server({"--workers", "1", "--model-dir", dir});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  auto client = server.client();
+  client.set_read_timeout(120);
+  auto stored = client.Post("/v1/models", grid_obj(400), "model/obj");
+  ASSERT_TRUE(stored);
+  EXPECT_EQ(stored->status, 201) << stored->body;
+  EXPECT_EQ(Json::parse(stored->body)["triangles"], 320000);
+  server.stop(SIGTERM);
+  fs::remove_all(dir);
+}
+
 TEST(HttpModelStore, ModelsSurviveARestartOfTheServer) {
   GLINT_SKIP_WITHOUT_ASSIMP_MODELS();
   const std::string dir = temp_model_dir("restart");
