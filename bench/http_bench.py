@@ -16,12 +16,18 @@ renders), and for each scene and size, interleaved in one run:
   4. the anchor again (the mean of 1 and 4 is the anchor), and the anchor's
      images/s with two glint_bench processes at once (the same concurrency as
      two workers).
+With --pipeline 1,2 (the default) each worker count runs twice, with
+--worker-pipeline 1 (a worker renders, reads back and encodes one request at
+a time) and 2 (it renders request N+1 while it encodes N): four servers at
+once, the throughput of each measured in turn, and the latency of the
+1-worker ones.
 Then cache hits: GET /v1/render?preset=sphere with wrk (if installed), every
 request a hit against every request a miss (--cache-bytes 0).
 
 Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 
   python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40] [--cache-only]
+      [--no-cache] [--pipeline 1,2] [--scenes sphere-64x32-1light,...] [--sizes 256,512,1024]
 """
 import argparse
 import functools
@@ -182,70 +188,97 @@ def main():
     parser.add_argument("--requests", type=int, default=40, help="latency: sequential requests per size")
     parser.add_argument("--clients", type=int, default=4, help="throughput: concurrent connections")
     parser.add_argument("--cache-only", action="store_true", help="only the cache hit against miss (wrk)")
+    parser.add_argument("--no-cache", action="store_true", help="skip the cache hit against miss")
+    parser.add_argument("--pipeline", default="1,2", help="--worker-pipeline values to compare (default 1,2)")
+    parser.add_argument("--scenes", default=",".join(SCENES), help="comma-separated (default all three)")
+    parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="comma-separated (default 256,512,1024)")
     args = parser.parse_args()
+    pipelines = [int(p) for p in args.pipeline.split(",")]
+    scenes = args.scenes.split(",")
+    sizes = [int(size) for size in args.sizes.split(",")]
     glint = os.path.join(args.build, "server", "glint")
-    hits = cache_hits(glint, args.seconds)
-    if hits["hit"] is None:
-        print("cache hits: wrk is not installed (apt-get install -y wrk): not measured")
-    else:
-        (hit_rate, hit_ms), (miss_rate, miss_ms) = hits["hit"], hits["miss"]
-        print("\n| GET /v1/render?preset=sphere, 1 connection | requests/s | median ms |")
-        print("|---|---|---|")
-        print(f"| cache hit | {hit_rate:.0f} | {hit_ms:.3f} |")
-        print(f"| miss (--cache-bytes 0) | {miss_rate:.0f} | {miss_ms:.3f} |")
-        print(f"| hit / miss | {hit_rate / miss_rate:.1f}x | {miss_ms / hit_ms:.1f}x faster |")
+    if not args.no_cache:
+        hits = cache_hits(glint, args.seconds)
+        if hits["hit"] is None:
+            print("cache hits: wrk is not installed (apt-get install -y wrk): not measured")
+        else:
+            (hit_rate, hit_ms), (miss_rate, miss_ms) = hits["hit"], hits["miss"]
+            print("\n| GET /v1/render?preset=sphere, 1 connection | requests/s | median ms |")
+            print("|---|---|---|")
+            print(f"| cache hit | {hit_rate:.0f} | {hit_ms:.3f} |")
+            print(f"| miss (--cache-bytes 0) | {miss_rate:.0f} | {miss_ms:.3f} |")
+            print(f"| hit / miss | {hit_rate / miss_rate:.1f}x | {miss_ms / hit_ms:.1f}x faster |")
     if args.cache_only:
         return
     bench = os.path.join(args.build, "bench", "glint_bench")
 
-    servers = {}
+    servers = {}  # (workers, pipeline) -> Server
     try:
-        for workers in (1, 2):
-            servers[workers] = Server(glint, ["--workers", str(workers), "--cache-bytes", "0", "--queue", "256"],
-                                      "http_bench")
-            servers[workers].wait_ready()
+        for pipeline in pipelines:
+            for workers in (1, 2):
+                servers[workers, pipeline] = Server(
+                    glint, ["--workers", str(workers), "--worker-pipeline", str(pipeline), "--cache-bytes", "0",
+                            "--queue", "256"], "http_bench")
+        for server in servers.values():
+            server.wait_ready()
         rows = []
-        for name in SCENES:
-            for size in SIZES:
+        for name in scenes:
+            for size in sizes:
                 body = functools.partial(scene_body, glint, name, size)
                 before, anchor_rate1 = in_process(bench, name, size)
-                med, p90, breakdown = latency(servers[1].port, body, args.requests)
-                rate1, errors1 = throughput(servers[1].port, body, args.clients, args.seconds)
-                rate2, errors2 = throughput(servers[2].port, body, args.clients, args.seconds)
+                latencies = {p: latency(servers[1, p].port, body, args.requests) for p in pipelines}
+                rates, errors = {}, 0
+                for key, server in servers.items():
+                    rates[key], failed = throughput(server.port, body, args.clients, args.seconds)
+                    errors += failed
                 after, anchor_rate2 = in_process(bench, name, size, processes=2)
                 anchor = (before + after) / 2
-                rows.append((name, size, anchor, med, p90, breakdown, rate1, rate2, anchor_rate1, anchor_rate2))
+                rows.append((name, size, anchor, latencies, rates, anchor_rate1, anchor_rate2))
+                med = latencies[pipelines[-1]][0]
                 print(f"{name} {size}^2: anchor {before:.2f}/{after:.2f} ms, HTTP median {med:.2f} ms "
-                      f"({med / anchor:.2f}x), {rate1:.1f} / {rate2:.1f} images/s with 1 / 2 workers "
-                      f"({errors1 + errors2} errors)", file=sys.stderr, flush=True)
+                      f"({med / anchor:.2f}x), images/s " +
+                      ", ".join(f"{w}w p{p} {rate:.1f}" for (w, p), rate in rates.items()) + f" ({errors} errors)",
+                      file=sys.stderr, flush=True)
     finally:
         for server in servers.values():
             server.stop()
 
-    print("\n| scene | size | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |")
-    print("|---|---|---|---|---|---|")
-    for name, size, anchor, med, p90, *_ in rows:
-        print(f"| {name} | {size}² | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} |")
+    print("\n| scene | size | pipeline | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |")
+    print("|---|---|---|---|---|---|---|")
+    for name, size, anchor, latencies, *_ in rows:
+        for p, (med, p90, _) in latencies.items():
+            print(f"| {name} | {size}² | {p} | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} |")
 
-    print("\n| scene | size | images/s 1 worker | 2 workers | 2w / 1w | anchor 1 process | anchor 2 processes |"
-          " 1w / anchor | 2w / anchor 2 |")
-    print("|---|---|---|---|---|---|---|---|---|")
-    for name, size, _, _, _, _, rate1, rate2, a1, a2 in rows:
-        print(f"| {name} | {size}² | {rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} | {a1:.1f} | {a2:.1f} | "
-              f"{rate1 / a1:.2f} | {rate2 / a2:.2f} |")
+    print("\n| scene | size | pipeline | images/s 1 worker | 2 workers | 2w / 1w | anchor 1 process |"
+          " anchor 2 processes | 1w / anchor | 2w / anchor 2 |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    for name, size, _, _, rates, a1, a2 in rows:
+        for p in pipelines:
+            rate1, rate2 = rates[1, p], rates[2, p]
+            print(f"| {name} | {size}² | {p} | {rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} | {a1:.1f} | "
+                  f"{a2:.1f} | {rate1 / a1:.2f} | {rate2 / a2:.2f} |")
+    if len(pipelines) > 1:
+        first, last = pipelines[0], pipelines[-1]
+        print(f"\n| scene | size | 1 worker: pipeline {last} / {first} | 2 workers: pipeline {last} / {first} |"
+              f" 2 workers pipeline {last} / 1 worker pipeline {first} |")
+        print("|---|---|---|---|---|")
+        for name, size, _, _, rates, *_ in rows:
+            print(f"| {name} | {size}² | {rates[1, last] / rates[1, first]:.2f} | "
+                  f"{rates[2, last] / rates[2, first]:.2f} | {rates[2, last] / rates[1, first]:.2f} |")
 
     # Where a request's time goes (1 worker, medians of each Server-Timing
     # part; the rest of the server's total is the worker round trip: the job
     # and the PNG through the socketpair, and the wake-ups; the rest of the
     # client's time is HTTP on loopback and this client).
-    print("\n| scene | size | parse | queue | render + readback + encode | worker round trip | HTTP + client |"
-          " client total |")
-    print("|---|---|---|---|---|---|---|---|")
-    for name, size, _, wall, _, t, *_ in rows:
-        work = t["render"] + t["readback"] + t["encode"]
-        trip = t["total"] - t["parse"] - t["queue"] - work
-        print(f"| {name} | {size}² | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
-              f"{wall - t['total']:.3f} | {wall:.3f} |")
+    print("\n| scene | size | pipeline | parse | queue | render + readback + encode | worker round trip |"
+          " HTTP + client | client total |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for name, size, _, latencies, *_ in rows:
+        for p, (wall, _, t) in latencies.items():
+            work = t["render"] + t["readback"] + t["encode"]
+            trip = t["total"] - t["parse"] - t["queue"] - work
+            print(f"| {name} | {size}² | {p} | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
+                  f"{wall - t['total']:.3f} | {wall:.3f} |")
 
 
 if __name__ == "__main__":

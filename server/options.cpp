@@ -59,6 +59,8 @@ const std::vector<Flag>& flags() {
        }},
       {"port", "TCP port (default 8080; 0 picks a free one)", integer(&ServeOptions::port, 0, 65535)},
       {"workers", "render worker processes (default: one per CPU this process may use)", integer(&ServeOptions::workers, 1, 256)},
+      {"worker-pipeline", "GL renders a worker may hold: 2 renders one while it encodes the other, 1 one at a time (default 2)",
+       integer(&ServeOptions::worker_pipeline, 1, 2)},
       {"queue", "render requests that may wait for a worker before 503 (default 64)",
        integer(&ServeOptions::queue, 0, 100000)},
       {"max-body", "largest request body in bytes (default 4194304)",

@@ -20,6 +20,7 @@ struct ServeOptions {
   std::string host = "127.0.0.1";
   int port = 8080;
   int workers = 0;  // 0: one per core
+  int worker_pipeline = 2;  // requests a worker may hold: 2 renders one while it encodes the other
   int queue = 64;
   std::int64_t max_body = 4 << 20;
   std::int64_t max_pixels = 4096LL * 4096LL;

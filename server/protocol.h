@@ -5,7 +5,10 @@
 //
 // Payload fields are little-endian integers, IEEE doubles, and
 // length-prefixed byte strings (u32 length, bytes). One request frame gets
-// exactly one response frame; a worker handles one request at a time.
+// exactly one response frame, with the request's id. A worker may be sent a
+// second request before it has answered the first (WorkerPoolOptions::
+// pipeline): it renders the second while it encodes the first, and answers
+// in the order it was asked.
 #pragma once
 
 #include <cstdint>

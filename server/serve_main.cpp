@@ -66,7 +66,8 @@ int run_serve_command(int argc, char** argv) {
     return 1;
   }
   WorkerPoolOptions pool_options{.workers = service.options.workers,
-                                 .queue_capacity = static_cast<std::size_t>(service.options.queue)};
+                                 .queue_capacity = static_cast<std::size_t>(service.options.queue),
+                                 .pipeline = service.options.worker_pipeline};
   if (service.models) pool_options.arguments.insert(pool_options.arguments.end(), {"--model-dir", service.models->directory()});
   service.pool = std::make_unique<WorkerPool>(pool_options);
   std::cout << "glint serve: listening on http://" << service.options.host << ':' << server.port() << " with "

@@ -4,13 +4,18 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <condition_variable>
 #include <csignal>
 #include <cstdlib>
 #include <string_view>
 #include <cstdio>
 #include <exception>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
 
 #include "api/parse.h"
 #include "renderer/allocator.h"
@@ -49,19 +54,29 @@ Scene drawable(const Scene& scene, const ModelStore* store) {
   });
 }
 
-protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits, const ModelStore* store,
-                                    const protocol::RenderRequest& request) {
+// A request half served: the GL thread's part (parse, render, readback)
+// with the image the encode thread turns into the response's bytes; with no
+// image, a response already complete (an error, an import's answer).
+struct Rendered {
   protocol::RenderResponse response;
+  std::optional<Image> image;
+  int png_compression = EncodeOptions::kDefaultPngCompression;
+};
+
+Rendered render_one(Renderer& renderer, const Limits& limits, const ModelStore* store,
+                    const protocol::RenderRequest& request) {
+  Rendered rendered;
+  protocol::RenderResponse& response = rendered.response;
   response.id = request.id;
   if (request.deadline_unix_ms != 0 && unix_ms_now() > request.deadline_unix_ms) {
     response.status = protocol::RenderStatus::too_late;
-    return response;
+    return rendered;
   }
   ParseResult parsed = parse_scene_text(request.scene_text, limits);
   if (!parsed.ok()) {
     response.status = protocol::RenderStatus::invalid_scene;
     response.error = to_string(parsed.problems.front());
-    return response;
+    return rendered;
   }
   // The deadline on this process's steady clock, for a cooperative stop.
   Clock::time_point deadline = Clock::time_point::max();
@@ -70,20 +85,34 @@ protocol::RenderResponse render_one(Renderer& renderer, const Limits& limits, co
   try {
     RenderStats stats;
     Image image = renderer.render(drawable(*parsed.scene, store), &stats, deadline);
-    Clock::time_point encode_start = Clock::now();
-    response.image = encode_image(image, EncodeOptions{parsed.scene->png_compression});
-    response.encode_ms = ms_since(encode_start);
+    rendered.image = std::move(image);
+    rendered.png_compression = parsed.scene->png_compression;
     response.triangles = stats.triangles;
     response.render_ms = stats.timings.render_ms;
     response.readback_ms = stats.timings.readback_ms;
   } catch (const DeadlineExceeded& error) {
-    response = {};
-    response.id = request.id;
     response.status = protocol::RenderStatus::too_late;
     response.error = error.what();
   } catch (const std::exception& error) {
+    response.status = protocol::RenderStatus::render_failed;
+    response.error = error.what();
+  }
+  return rendered;
+}
+
+// The encode thread's part: the image into PNG or EXR bytes (the same
+// encode_image() call as the CLI's, so the same bytes).
+protocol::RenderResponse encode_one(Rendered rendered) {
+  protocol::RenderResponse response = std::move(rendered.response);
+  if (!rendered.image) return response;
+  try {
+    Clock::time_point encode_start = Clock::now();
+    response.image = encode_image(*rendered.image, EncodeOptions{rendered.png_compression});
+    response.encode_ms = ms_since(encode_start);
+  } catch (const std::exception& error) {
+    const std::uint64_t id = response.id;
     response = {};
-    response.id = request.id;
+    response.id = id;
     response.status = protocol::RenderStatus::render_failed;
     response.error = error.what();
   }
@@ -145,6 +174,64 @@ protocol::RenderResponse import_one(ModelStore* store, const protocol::ImportReq
   return response;
 }
 
+// The GL thread's results on their way to the encode thread, one at a
+// time: while the encode thread encodes and writes request N, the GL thread
+// renders N+1 and then waits here until N+1 is taken (depth 1). One queue
+// place and one thread taking from it: responses leave in request order.
+class Handoff {
+ public:
+  // Waits while a result is already waiting; false once the encode thread
+  // has stopped (the server is gone).
+  bool put(Rendered rendered) {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return !waiting_ || stopped_; });
+    if (stopped_) return false;
+    waiting_ = std::move(rendered);
+    changed_.notify_all();
+    return true;
+  }
+  // The next result; nullopt once closed and empty.
+  std::optional<Rendered> take() {
+    std::unique_lock lock(mutex_);
+    changed_.wait(lock, [&] { return waiting_ || closed_; });
+    std::optional<Rendered> taken = std::move(waiting_);
+    waiting_.reset();
+    changed_.notify_all();
+    return taken;
+  }
+  void close() {  // no more results: take() drains and then returns nullopt
+    std::lock_guard lock(mutex_);
+    closed_ = true;
+    changed_.notify_all();
+  }
+  void stop() {  // the encode thread will take nothing more
+    std::lock_guard lock(mutex_);
+    stopped_ = true;
+    changed_.notify_all();
+  }
+
+ private:
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::optional<Rendered> waiting_;
+  bool closed_ = false, stopped_ = false;
+};
+
+// The encode thread: encodes each result and writes its response frame.
+// Nothing may escape a std::thread: an unexpected failure here ends the
+// worker, which the server sees as a crash of the requests it held.
+void encode_and_write(Handoff& handoff) {
+  try {
+    while (std::optional<Rendered> rendered = handoff.take()) {
+      if (!protocol::write_frame(kWorkerFd, encode_response(encode_one(std::move(*rendered))))) break;
+    }
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(getpid()), error.what());
+    std::_Exit(1);
+  }
+  handoff.stop();
+}
+
 // `glint worker [--model-dir DIR]`: the store it reads models from and
 // writes imports to; none given: no models.
 std::unique_ptr<ModelStore> open_store(int argc, char** argv) {
@@ -198,19 +285,28 @@ int run_worker_command(int argc, char** argv) {
   const std::unique_ptr<ModelStore> store = open_store(argc, argv);
   Limits limits = trusted_limits(*renderer);
   limits.models = store.get();
+  // This thread renders (it holds the GL context); another encodes and
+  // writes. Imports are answered whole on this thread and queue behind the
+  // renders before them (the server sends them to an idle worker only).
+  Handoff handoff;
+  std::thread encoder(encode_and_write, std::ref(handoff));
+  int status = 0;
   try {
     while (std::optional<protocol::Frame> frame = protocol::read_frame(kWorkerFd)) {
-      protocol::RenderResponse response =
-          frame->type == protocol::MessageType::import_request
-              ? import_one(store.get(), protocol::decode_import_request(frame->payload))
-              : render_one(*renderer, limits, store.get(), protocol::decode_render_request(frame->payload));
-      if (!protocol::write_frame(kWorkerFd, encode_response(response))) break;
+      Rendered rendered;
+      if (frame->type == protocol::MessageType::import_request)
+        rendered.response = import_one(store.get(), protocol::decode_import_request(frame->payload));
+      else
+        rendered = render_one(*renderer, limits, store.get(), protocol::decode_render_request(frame->payload));
+      if (!handoff.put(std::move(rendered))) break;
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid), error.what());
-    return 1;
+    status = 1;
   }
-  return 0;  // the server closed its end: a normal shutdown
+  handoff.close();
+  encoder.join();
+  return status;  // 0: the server closed its end, a normal shutdown
 }
 
 }  // namespace glint

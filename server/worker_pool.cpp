@@ -4,6 +4,7 @@
 #include <poll.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/eventfd.h>
 #include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -22,13 +23,16 @@ namespace glint {
 namespace {
 
 constexpr auto kHelloTimeout = std::chrono::seconds(60);
-constexpr auto kIdleCheck = std::chrono::milliseconds(200);
 constexpr auto kRestartBackoff = std::chrono::seconds(1);
 // A reference render checks the deadline itself and answers within a pixel's
 // time of it: its worker is given this long past the deadline to say so
 // before it is killed. A GL draw cannot be interrupted: its worker is killed
 // at the deadline.
 constexpr auto kCooperativeGrace = std::chrono::milliseconds(500);
+// A request shares a worker only when its frame is small: a large one could
+// fill the socket while the worker renders, and block the slot thread past
+// the deadline of the request before it.
+constexpr std::size_t kMaxSharedSceneBytes = 64 * 1024;
 
 // Waits until fd is readable (or hung up) or the time point passes.
 bool wait_readable(int fd, Clock::time_point until) {
@@ -42,10 +46,30 @@ bool wait_readable(int fd, Clock::time_point until) {
   }
 }
 
-// An idle worker never writes: readable means it died (EOF) or misbehaves.
-bool idle_worker_gone(int fd) {
-  pollfd entry{fd, POLLIN, 0};
-  return ::poll(&entry, 1, 0) != 0;
+enum class Event { worker, wake, timeout };
+
+// Waits until the worker's socket is readable (an answer, or EOF), the slot
+// is woken (a job queued, a worker's state changed) or the time point
+// passes (max: no time limit).
+Event wait_event(int fd, int wake_fd, Clock::time_point until) {
+  for (;;) {
+    int timeout = -1;
+    if (until != Clock::time_point::max()) {
+      auto left = std::chrono::duration_cast<std::chrono::milliseconds>(until - Clock::now()).count();
+      timeout = static_cast<int>(std::clamp<long long>(left + 1, 0, 1'000'000));
+    }
+    pollfd entries[2] = {{fd, POLLIN, 0}, {wake_fd, POLLIN, 0}};
+    int n = ::poll(entries, 2, timeout);
+    if (n > 0 && entries[0].revents != 0) return Event::worker;
+    if (n > 0) {
+      std::uint64_t count = 0;
+      while (::read(wake_fd, &count, sizeof count) > 0) {
+      }
+      return Event::wake;
+    }
+    if (n == 0 && Clock::now() >= until) return Event::timeout;
+    if (n < 0 && errno != EINTR) return Event::worker;  // let the read report it
+  }
 }
 
 std::string describe_exit(int status) {
@@ -81,15 +105,38 @@ struct WorkerPool::Job {
   RenderOutcome outcome;
 };
 
+// A request sent to a worker and not yet answered by it.
+struct WorkerPool::Held {
+  std::shared_ptr<Job> job;
+  std::uint64_t id = 0;
+  RenderOutcome outcome;      // its queue time so far
+  Clock::time_point kill_at;  // the first held one not answered by then: its worker is killed
+  bool answered = false;      // its deadline passed while it waited behind another: the worker's answer is dropped
+};
+
 struct WorkerPool::Slot {
   int index = 0;
   pid_t pid = 0;
   int fd = -1;
-  bool ready = false, busy = false, died = false;
-  bool reference = false;  // busy with a reference render (counted in reference_in_flight_)
+  int wake_fd = -1;  // eventfd: a job was queued or a worker's state changed
+  bool ready = false, died = false;
+  bool reference = false;  // holds a reference render (counted in reference_in_flight_)
+  bool solo = false;       // holds a reference render or an import: takes nothing more
+  int holding = 0;         // held.size(), for the other threads (mutex_)
   std::uint64_t renders = 0;
+  std::deque<Held> held;   // the slot thread's own, in the order sent (and answered)
   std::thread thread;
 };
+
+namespace {
+
+// A job that may share its worker with another GL render.
+bool shareable(const std::optional<protocol::ImportRequest>& import, RenderClass render_class,
+               const std::string& scene_text) {
+  return !import && render_class == RenderClass::gl && scene_text.size() <= kMaxSharedSceneBytes;
+}
+
+}  // namespace
 
 WorkerPool::WorkerPool(WorkerPoolOptions options) : options_(std::move(options)) {
   const int workers = std::max(1, options_.workers);
@@ -97,11 +144,24 @@ WorkerPool::WorkerPool(WorkerPoolOptions options) : options_(std::move(options))
   for (int i = 0; i < workers; ++i) {
     slots_.push_back(std::make_unique<Slot>());
     slots_.back()->index = i;
+    slots_.back()->wake_fd = ::eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC);
+    if (slots_.back()->wake_fd < 0) throw Error(std::string("eventfd: ") + std::strerror(errno));
   }
   for (auto& slot : slots_) slot->thread = std::thread([this, s = slot.get()] { run_slot(*s); });
 }
 
-WorkerPool::~WorkerPool() { shutdown(); }
+WorkerPool::~WorkerPool() {
+  shutdown();
+  for (auto& slot : slots_) ::close(slot->wake_fd);
+}
+
+void WorkerPool::wake_slots() {
+  const std::uint64_t one = 1;
+  for (auto& slot : slots_) {
+    ssize_t written = ::write(slot->wake_fd, &one, sizeof one);  // fails only when already signalled
+    (void)written;
+  }
+}
 
 RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadline, RenderClass render_class) {
   auto job = std::make_shared<Job>();
@@ -130,7 +190,7 @@ RenderOutcome WorkerPool::submit(const std::shared_ptr<Job>& job) {
                      "all " + std::to_string(options_.queue_capacity) + " queue places are taken");
     queue_.push_back(job);
   }
-  queue_changed_.notify_one();
+  wake_slots();
 
   std::unique_lock job_lock(job->mutex);
   if (!job->finished.wait_until(job_lock, deadline, [&] { return job->done; })) {
@@ -164,8 +224,9 @@ void WorkerPool::finish(Job& job, RenderOutcome outcome) {
 }
 
 // A slot thread's body: nothing may escape it (an exception leaving a
-// std::thread is std::terminate, the whole server). serve_job() fails only
-// its own request; anything else here replaces the worker after a pause.
+// std::thread is std::terminate, the whole server). serve_worker() fails only
+// the requests its worker held; anything else here replaces the worker after
+// a pause.
 void WorkerPool::run_slot(Slot& slot) {
   for (;;) {
     {
@@ -176,10 +237,7 @@ void WorkerPool::run_slot(Slot& slot) {
     try {
       started = start_worker(slot);
       if (started) {
-        while (std::shared_ptr<Job> job = next_job(slot)) {
-          serve_job(slot, job);
-          if (slot.died) break;
-        }
+        serve_worker(slot);
         stop_worker(slot, slot.died);
         continue;
       }
@@ -270,10 +328,10 @@ void WorkerPool::stop_worker(Slot& slot, bool kill_it) {
     pid = slot.pid;
     fd = slot.fd;
     slot.ready = false;
-    slot.busy = false;
     slot.pid = 0;
     slot.fd = -1;
   }
+  wake_slots();  // one worker fewer: a busy one may take a second request now
   if (kill_it && pid > 0) ::kill(pid, SIGKILL);
   if (fd >= 0) ::close(fd);  // a healthy worker exits on EOF
   int status = 0;
@@ -282,86 +340,77 @@ void WorkerPool::stop_worker(Slot& slot, bool kill_it) {
                  describe_exit(status).c_str());
 }
 
-std::shared_ptr<WorkerPool::Job> WorkerPool::next_job(Slot& slot) {
-  std::unique_lock lock(mutex_);
-  for (;;) {
-    if (stopping_) return nullptr;
-    if (idle_worker_gone(slot.fd)) {
-      slot.died = true;
-      ++restarts_;
-      return nullptr;
-    }
-    // The first job in the queue this slot may take: a reference render
-    // waits while max_reference_ workers render reference; GL ones pass it.
-    auto eligible = std::find_if(queue_.begin(), queue_.end(), [&](const std::shared_ptr<Job>& job) {
-      return job->render_class != RenderClass::reference || reference_in_flight_ < max_reference_;
+// The first queued job this slot may take now, counted as held (or null).
+// A reference render waits while max_reference_ workers render reference;
+// GL ones pass it. A worker holding one GL render takes a second only under
+// `pipeline` 2, only a small GL render, and only when the queue holds more
+// than the idle workers will take.
+std::shared_ptr<WorkerPool::Job> WorkerPool::take_job(Slot& slot) {
+  std::lock_guard lock(mutex_);
+  if (stopping_ || slot.solo || slot.holding >= std::clamp(options_.pipeline, 1, 2)) return nullptr;
+  if (slot.holding > 0) {
+    const auto idle = std::count_if(slots_.begin(), slots_.end(), [&](const auto& other) {
+      return other.get() != &slot && other->ready && other->holding == 0;
     });
-    if (eligible != queue_.end()) {
-      std::shared_ptr<Job> job = std::move(*eligible);
-      queue_.erase(eligible);
-      slot.busy = true;
-      if (job->render_class == RenderClass::reference) {
-        slot.reference = true;
-        peak_reference_in_flight_ = std::max(peak_reference_in_flight_, ++reference_in_flight_);
-      }
-      return job;
-    }
-    queue_changed_.wait_for(lock, kIdleCheck);
+    if (queue_.size() <= static_cast<std::size_t>(idle)) return nullptr;
   }
+  auto eligible = std::find_if(queue_.begin(), queue_.end(), [&](const std::shared_ptr<Job>& job) {
+    if (slot.holding > 0 && !shareable(job->import, job->render_class, job->scene_text)) return false;
+    return job->render_class != RenderClass::reference || reference_in_flight_ < max_reference_;
+  });
+  if (eligible == queue_.end()) return nullptr;
+  std::shared_ptr<Job> job = std::move(*eligible);
+  queue_.erase(eligible);
+  ++slot.holding;
+  if (!shareable(job->import, job->render_class, job->scene_text)) slot.solo = true;
+  if (job->render_class == RenderClass::reference) {
+    slot.reference = true;
+    peak_reference_in_flight_ = std::max(peak_reference_in_flight_, ++reference_in_flight_);
+  }
+  return job;
 }
 
-void WorkerPool::release_slot(Slot& slot) {
-  slot.busy = false;
-  if (slot.reference) {
+// One held job fewer (mutex_ held).
+void WorkerPool::release_slot(Slot& slot, const Job& job) {
+  --slot.holding;
+  if (slot.holding == 0) slot.solo = false;
+  if (job.render_class == RenderClass::reference && slot.reference) {
     slot.reference = false;
     --reference_in_flight_;
-    queue_changed_.notify_all();  // a waiting reference render may go now
+    wake_slots();  // a waiting reference render may go now
   }
 }
 
-void WorkerPool::serve_job(Slot& slot, const std::shared_ptr<Job>& job) {
-  std::string error;
-  try {
-    return serve_job_unguarded(slot, job);
-  } catch (const std::exception& caught) {
-    error = caught.what();
-  } catch (...) {
-    error = "an unknown exception";
-  }
-  // Whatever it was, the worker's state is unknown: it is replaced, and
-  // only this request fails (a no-op if it was already answered).
-  std::fprintf(stderr, "glint serve: serving a render failed: %s\n", error.c_str());
-  slot.died = true;
-  {
-    std::lock_guard lock(mutex_);
-    ++restarts_;
-    release_slot(slot);
-  }
-  finish(*job, failure(RenderOutcome::Status::render_failed, "the server failed to serve the render: " + error));
+void WorkerPool::answer(Held& held, RenderOutcome::Status status, std::string error) {
+  held.answered = true;
+  RenderOutcome outcome = std::move(held.outcome);
+  outcome.status = status;
+  outcome.error = std::move(error);
+  finish(*held.job, std::move(outcome));
 }
 
-void WorkerPool::serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& shared_job) {
+// Sends a taken job to the worker; false when the worker turned out dead
+// (the job back in the queue, what it held failed).
+bool WorkerPool::send_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   Job& job = *shared_job;
-  Clock::time_point started = Clock::now();
-  RenderOutcome outcome;
-  outcome.queue_ms = ms_between(job.enqueued, started);
-  // Counted before the request is answered, so that /metrics read right
-  // after the answer already shows the restart.
-  auto done = [&](RenderOutcome::Status status, std::string error) {
-    outcome.status = status;
-    outcome.error = std::move(error);
+  Held held{shared_job, next_id_++, {}, job.deadline, false};
+  const Clock::time_point now = Clock::now();
+  held.outcome.queue_ms = ms_between(job.enqueued, now);
+  if (job.render_class == RenderClass::reference) held.kill_at += kCooperativeGrace;
+  // Not sent: the worker stays, the job is answered now.
+  auto refuse = [&](RenderOutcome::Status status, std::string error) {
     {
       std::lock_guard lock(mutex_);
-      if (slot.died) ++restarts_;
-      release_slot(slot);
+      release_slot(slot, job);
       ++slot.renders;
     }
-    finish(job, std::move(outcome));
+    answer(held, status, std::move(error));
+    return true;
   };
-  if (started >= job.deadline)
-    return done(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
+  if (now >= job.deadline)
+    return refuse(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
 
-  protocol::RenderRequest request{next_id_++, job.scene_text, to_unix_ms(job.deadline)};
+  protocol::RenderRequest request{held.id, job.scene_text, to_unix_ms(job.deadline)};
   std::string request_frame;
   try {
     if (job.import) {
@@ -372,52 +421,141 @@ void WorkerPool::serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& sha
     if (request_frame.size() > options_.max_frame_bytes)
       throw Error("the render request is " + std::to_string(request_frame.size()) + " bytes, over the worker frame limit of " +
                   std::to_string(options_.max_frame_bytes));
-  } catch (const std::exception& error) {  // nothing was sent: the worker stays
-    return done(RenderOutcome::Status::render_failed, error.what());
+  } catch (const std::exception& error) {
+    return refuse(RenderOutcome::Status::render_failed, error.what());
   }
   if (!protocol::write_frame(slot.fd, request_frame, options_.max_frame_bytes)) {
-    // The worker died while idle, before it took the request: the request
-    // goes back to the front of the queue for the replacement (or another).
-    slot.died = true;
+    // The worker died before it took the request: the request goes back to
+    // the front of the queue for the replacement (or another).
     {
       std::lock_guard lock(mutex_);
-      ++restarts_;
-      release_slot(slot);
+      release_slot(slot, job);
       queue_.push_front(shared_job);
     }
-    queue_changed_.notify_one();
-    return;
+    lose_worker(slot, RenderOutcome::Status::worker_crashed, "the render worker exited while rendering");
+    return false;
   }
-  const bool cooperative = job.render_class == RenderClass::reference;
-  if (!wait_readable(slot.fd, job.deadline + (cooperative ? kCooperativeGrace : Clock::duration::zero()))) {
-    slot.died = true;  // run_slot kills and replaces it
-    return done(RenderOutcome::Status::deadline_exceeded,
-                "the render overran the request's deadline; its worker was replaced");
+  slot.held.push_back(std::move(held));
+  return true;
+}
+
+// The worker is gone or is being replaced: counted as a restart before any
+// request is answered (so that /metrics read right after an answer shows
+// it), and every request it held and had not answered fails.
+void WorkerPool::lose_worker(Slot& slot, RenderOutcome::Status status, const std::string& error) {
+  slot.died = true;
+  std::deque<Held> held;
+  {
+    std::lock_guard lock(mutex_);
+    ++restarts_;
+    held.swap(slot.held);
+    for (const Held& each : held) release_slot(slot, *each.job);
+    slot.renders += held.size();
   }
+  wake_slots();
+  for (Held& each : held)
+    if (!each.answered) answer(each, status, error);
+}
+
+// The worker's answer to the oldest request it holds.
+void WorkerPool::receive(Slot& slot) {
   protocol::RenderResponse response;
   try {
     std::optional<protocol::Frame> frame = protocol::read_frame(slot.fd, protocol::kMaxFrameBytes);
     if (!frame) throw Error("the render worker exited while rendering");
     response = protocol::decode_render_response(frame->payload);
-    if (response.id != request.id) throw Error("the render worker answered another request");
+    if (response.id != slot.held.front().id) throw Error("the render worker answered another request");
   } catch (const std::exception& error) {
-    slot.died = true;
-    return done(RenderOutcome::Status::worker_crashed, error.what());
+    return lose_worker(slot, RenderOutcome::Status::worker_crashed, error.what());
   }
-  outcome.render_ms = response.render_ms;
-  outcome.readback_ms = response.readback_ms;
-  outcome.encode_ms = response.encode_ms;
-  outcome.triangles = response.triangles;
-  outcome.image = std::move(response.image);
+  Held held = std::move(slot.held.front());
+  {
+    std::lock_guard lock(mutex_);
+    slot.held.pop_front();
+    release_slot(slot, *held.job);
+    ++slot.renders;
+  }
+  // Already answered, the next one is only waited for to keep the worker:
+  // it checks the deadline before it renders, and says too_late at once.
+  if (!slot.held.empty() && slot.held.front().answered) slot.held.front().kill_at = Clock::now() + kCooperativeGrace;
+  if (held.answered) return;
+  held.outcome.render_ms = response.render_ms;
+  held.outcome.readback_ms = response.readback_ms;
+  held.outcome.encode_ms = response.encode_ms;
+  held.outcome.triangles = response.triangles;
+  held.outcome.image = std::move(response.image);
   switch (response.status) {
-    case protocol::RenderStatus::ok: return done(RenderOutcome::Status::ok, "");
+    case protocol::RenderStatus::ok: return answer(held, RenderOutcome::Status::ok, "");
     case protocol::RenderStatus::too_late:  // the worker stopped by itself: it stays
-      return done(RenderOutcome::Status::deadline_exceeded,
-                  response.error.empty() ? "the request's deadline passed before it was rendered" : response.error);
+      return answer(held, RenderOutcome::Status::deadline_exceeded,
+                    response.error.empty() ? "the request's deadline passed before it was rendered" : response.error);
     case protocol::RenderStatus::invalid_scene:
     case protocol::RenderStatus::render_failed:
-      return done(RenderOutcome::Status::render_failed, response.error);
+      return answer(held, RenderOutcome::Status::render_failed, response.error);
   }
+}
+
+// A time limit passed. A request waiting behind another is answered at its
+// deadline and its worker kept. The oldest one overran: its worker is killed,
+// it fails, and the one behind it (innocent, not started or half done) goes
+// back to the front of the queue.
+void WorkerPool::time_passed(Slot& slot) {
+  const Clock::time_point now = Clock::now();
+  for (std::size_t i = 1; i < slot.held.size(); ++i)
+    if (!slot.held[i].answered && slot.held[i].job->deadline <= now)
+      answer(slot.held[i], RenderOutcome::Status::deadline_exceeded,
+             "the request's deadline passed while its worker rendered the request before it");
+  if (slot.held.front().kill_at > now) return;
+  {
+    std::lock_guard lock(mutex_);
+    for (std::size_t i = slot.held.size(); i-- > 1;) {
+      Held& behind = slot.held[i];
+      release_slot(slot, *behind.job);
+      if (!behind.answered) queue_.push_front(behind.job);
+    }
+    slot.held.resize(1);
+  }
+  lose_worker(slot, RenderOutcome::Status::deadline_exceeded,
+              "the render overran the request's deadline; its worker was replaced");
+}
+
+// Feeds the worker and collects its answers until it is lost or the pool
+// stops (then what it holds is answered first).
+void WorkerPool::serve_worker(Slot& slot) {
+  std::string error;
+  try {
+    for (;;) {
+      while (std::shared_ptr<Job> job = take_job(slot))
+        if (!send_job(slot, job)) return;
+      Clock::time_point until = Clock::time_point::max();
+      if (slot.held.empty()) {
+        std::lock_guard lock(mutex_);
+        if (stopping_) return;
+      } else {
+        until = slot.held.front().kill_at;
+        for (std::size_t i = 1; i < slot.held.size(); ++i)
+          if (!slot.held[i].answered) until = std::min(until, slot.held[i].job->deadline);
+      }
+      switch (wait_event(slot.fd, slot.wake_fd, until)) {
+        case Event::worker:
+          // An idle worker never writes: readable means it died (EOF) or misbehaves.
+          if (slot.held.empty()) return lose_worker(slot, RenderOutcome::Status::worker_crashed, "");
+          receive(slot);
+          break;
+        case Event::wake: break;
+        case Event::timeout: time_passed(slot); break;
+      }
+      if (slot.died) return;
+    }
+  } catch (const std::exception& caught) {
+    error = caught.what();
+  } catch (...) {
+    error = "an unknown exception";
+  }
+  // Whatever it was, the worker's state is unknown: it is replaced, and
+  // only the requests it held fail.
+  std::fprintf(stderr, "glint serve: serving a render failed: %s\n", error.c_str());
+  lose_worker(slot, RenderOutcome::Status::render_failed, "the server failed to serve the render: " + error);
 }
 
 bool WorkerPool::ready() const {
@@ -449,7 +587,7 @@ std::optional<Limits> WorkerPool::gl_limits() const {
 std::vector<WorkerStatus> WorkerPool::workers() const {
   std::lock_guard lock(mutex_);
   std::vector<WorkerStatus> result;
-  for (const auto& slot : slots_) result.push_back({slot->pid, slot->ready, slot->busy, slot->renders});
+  for (const auto& slot : slots_) result.push_back({slot->pid, slot->ready, slot->holding > 0, slot->renders, slot->holding});
   return result;
 }
 
@@ -460,7 +598,9 @@ std::size_t WorkerPool::queue_depth() const {
 
 int WorkerPool::in_flight() const {
   std::lock_guard lock(mutex_);
-  return static_cast<int>(std::count_if(slots_.begin(), slots_.end(), [](const auto& slot) { return slot->busy; }));
+  int held = 0;
+  for (const auto& slot : slots_) held += slot->holding;
+  return held;
 }
 
 int WorkerPool::reference_in_flight() const {
@@ -487,6 +627,7 @@ void WorkerPool::shutdown() {
     abandoned.swap(queue_);
   }
   queue_changed_.notify_all();
+  wake_slots();
   for (auto& job : abandoned) finish(*job, failure(RenderOutcome::Status::shutting_down, "the server is shutting down"));
   for (auto& slot : slots_)
     if (slot->thread.joinable()) slot->thread.join();

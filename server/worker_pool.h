@@ -1,6 +1,9 @@
 // The render workers: N `glint worker` processes, each fed by one slot thread
 // here, all pulling from one bounded queue. A worker that crashes, or overruns
 // a request's deadline, is killed and replaced; only its own request fails.
+// With `pipeline` 2 a worker may hold two GL renders at once (it renders the
+// second while it encodes the first): a crash then fails both, an overrun
+// fails the one that overran and sends the other back to the queue.
 // Reference renders (seconds of CPU each) take at most `max_reference`
 // workers at once: the others wait in the queue while GL renders behind them
 // go first, so a burst of heavy requests never starves the light ones.
@@ -42,6 +45,7 @@ struct WorkerStatus {
   bool ready = false;
   bool busy = false;
   std::uint64_t renders = 0;
+  int in_flight = 0;  // requests sent to it and not yet answered (<= pipeline)
 };
 
 enum class RenderClass { gl, reference };
@@ -50,6 +54,10 @@ struct WorkerPoolOptions {
   int workers = 1;
   std::size_t queue_capacity = 64;  // requests waiting for a worker
   int max_reference = 0;  // workers rendering reference at once; 0: ceil(workers / 2)
+  // Requests a worker may hold at once: 1, or 2 to render one while it
+  // encodes the other. Only GL renders share a worker; a reference render
+  // or an import goes to an idle one, and an idle worker is served first.
+  int pipeline = 1;
   std::uint32_t max_frame_bytes = protocol::kMaxFrameBytes;  // a request frame over it is refused (500)
   std::string executable = "/proc/self/exe";
   std::vector<std::string> arguments{"glint", "worker"};  // argv[0] included
@@ -81,7 +89,7 @@ class WorkerPool {
   std::vector<WorkerStatus> workers() const;
   std::size_t queue_depth() const;
   std::size_t queue_capacity() const { return options_.queue_capacity; }
-  int in_flight() const;            // requests a worker is rendering now
+  int in_flight() const;            // requests sent to a worker and not yet answered
   int reference_in_flight() const;  // of which reference renders
   int max_reference() const { return max_reference_; }
   // The most reference renders that were ever in flight at once (<= max_reference()).
@@ -94,14 +102,20 @@ class WorkerPool {
 
  private:
   struct Job;
+  struct Held;
   struct Slot;
   void run_slot(Slot& slot);
   bool start_worker(Slot& slot);
   void stop_worker(Slot& slot, bool kill_it);
-  std::shared_ptr<Job> next_job(Slot& slot);
-  void serve_job(Slot& slot, const std::shared_ptr<Job>& job);
-  void release_slot(Slot& slot);  // mutex_ held
-  void serve_job_unguarded(Slot& slot, const std::shared_ptr<Job>& job);
+  void serve_worker(Slot& slot);
+  std::shared_ptr<Job> take_job(Slot& slot);
+  bool send_job(Slot& slot, const std::shared_ptr<Job>& job);
+  void receive(Slot& slot);
+  void time_passed(Slot& slot);
+  void lose_worker(Slot& slot, RenderOutcome::Status status, const std::string& error);
+  void answer(Held& held, RenderOutcome::Status status, std::string error);
+  void release_slot(Slot& slot, const Job& job);  // mutex_ held
+  void wake_slots();
   void finish(Job& job, RenderOutcome outcome);  // the first outcome wins
   RenderOutcome submit(const std::shared_ptr<Job>& job);
 

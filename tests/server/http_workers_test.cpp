@@ -46,7 +46,7 @@ int only_worker_pid(const ServerProcess& server) {
 class Workers : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    server_ = new ServerProcess({"--workers", "1", "--queue", "1", "--deadline-ms", "1500"});
+    server_ = new ServerProcess({"--workers", "1", "--worker-pipeline", "2", "--queue", "1", "--deadline-ms", "1500"});
     ASSERT_TRUE(server_->wait_ready()) << server_->stderr_text();
   }
   static void TearDownTestSuite() { delete server_; }
@@ -105,22 +105,29 @@ TEST_F(Workers, RenderOverrunningTheDeadlineIs503AndItsWorkerReplaced) {
 }
 
 TEST_F(Workers, FullQueueIs503WithRetryAfter) {
-  auto occupying = std::async(std::launch::async, [] {
-    auto client = server_->client();
-    return post(client, kHeavyScene);  // the one worker
-  });
+  auto occupy = [](const char* background) {
+    return std::async(std::launch::async, [background] {
+      auto client = server_->client();
+      return post(client, R"({"background": )" + std::string(background) + ", " + kHeavyScene.substr(1));
+    });
+  };
+  // The one worker holds two (--worker-pipeline 2: it renders one while it encodes the other).
+  auto occupying = occupy("0.001");
   ASSERT_TRUE(eventually([] { return info(*server_)["server"]["workers"][0]["busy"] == true; }, 10s));
+  auto second = occupy("0.002");
+  auto client = server_->client();
+  ASSERT_TRUE(eventually([&] { return metrics_value(client, "glint_renders_in_flight").value_or(0) == 2; }, 10s));
   auto queued = std::async(std::launch::async, [] {
     auto client = server_->client();
     return post(client, small_scene(5000));  // the one queue place
   });
-  auto client = server_->client();
   ASSERT_TRUE(eventually([&] { return metrics_value(client, "glint_render_queue_depth").value_or(0) == 1; }, 10s));
   auto refused = post(client, small_scene(5001));
   nlohmann::json body = expect_problem(refused, 503, "queue_full");
   EXPECT_EQ(refused->get_header_value("Retry-After"), "1");
   EXPECT_EQ(body["retryAfter"], 1);
   occupying.get();
+  second.get();
   queued.get();
   ASSERT_TRUE(server_->wait_ready());
   expect_serving();

@@ -40,6 +40,17 @@ TEST(ServeOptions, MaxReferenceCostFromFlagOrEnvironment) {
   EXPECT_TRUE(std::holds_alternative<std::string>(parse({"--max-reference-cost", "0"})));
 }
 
+TEST(ServeOptions, WorkerPipelineIsOneOrTwoFromFlagOrEnvironment) {
+  EXPECT_EQ(std::get<ServeOptions>(parse({})).worker_pipeline, 2);
+  EXPECT_EQ(std::get<ServeOptions>(parse({"--worker-pipeline", "1"})).worker_pipeline, 1);
+  EXPECT_EQ(std::get<ServeOptions>(parse({}, {{"GLINT_WORKER_PIPELINE", "1"}})).worker_pipeline, 1);
+  for (const char* bad : {"0", "3"}) {
+    auto result = parse({"--worker-pipeline", bad});
+    ASSERT_TRUE(std::holds_alternative<std::string>(result)) << bad;
+    EXPECT_NE(std::get<std::string>(result).find("--worker-pipeline"), std::string::npos) << bad;
+  }
+}
+
 TEST(ServeOptions, MaxFramebufferBytesFromFlag) {
   EXPECT_EQ(std::get<ServeOptions>(parse({})).max_framebuffer_bytes, std::int64_t{192} << 20);
   EXPECT_EQ(std::get<ServeOptions>(parse({"--max-framebuffer-bytes", "2097152"})).max_framebuffer_bytes, 2097152);
