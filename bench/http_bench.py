@@ -27,7 +27,7 @@ request a hit against every request a miss (--cache-bytes 0).
 Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 
   python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40] [--cache-only]
-      [--no-cache] [--pipeline 1,2] [--scenes sphere-64x32-1light,...] [--sizes 256,512,1024]
+      [--no-cache] [--rounds 1] [--pipeline 1,2] [--scenes sphere-64x32-1light,...] [--sizes 256,512,1024]
 """
 import argparse
 import functools
@@ -188,6 +188,8 @@ def main():
     parser.add_argument("--requests", type=int, default=40, help="latency: sequential requests per size")
     parser.add_argument("--clients", type=int, default=4, help="throughput: concurrent connections")
     parser.add_argument("--cache-only", action="store_true", help="only the cache hit against miss (wrk)")
+    parser.add_argument("--rounds", type=int, default=1,
+                        help="throughput: rounds over the servers in turn, --seconds each; the median is kept")
     parser.add_argument("--no-cache", action="store_true", help="skip the cache hit against miss")
     parser.add_argument("--pipeline", default="1,2", help="--worker-pipeline values to compare (default 1,2)")
     parser.add_argument("--scenes", default=",".join(SCENES), help="comma-separated (default all three)")
@@ -227,10 +229,13 @@ def main():
                 body = functools.partial(scene_body, glint, name, size)
                 before, anchor_rate1 = in_process(bench, name, size)
                 latencies = {p: latency(servers[1, p].port, body, args.requests) for p in pipelines}
-                rates, errors = {}, 0
-                for key, server in servers.items():
-                    rates[key], failed = throughput(server.port, body, args.clients, args.seconds)
-                    errors += failed
+                samples, errors = {key: [] for key in servers}, 0
+                for _ in range(args.rounds):  # interleaved, so that a noisy moment hits every server
+                    for key, server in servers.items():
+                        rate, failed = throughput(server.port, body, args.clients, args.seconds)
+                        samples[key].append(rate)
+                        errors += failed
+                rates = {key: statistics.median(values) for key, values in samples.items()}
                 after, anchor_rate2 = in_process(bench, name, size, processes=2)
                 anchor = (before + after) / 2
                 rows.append((name, size, anchor, latencies, rates, anchor_rate1, anchor_rate2))
