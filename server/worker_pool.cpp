@@ -362,7 +362,7 @@ std::shared_ptr<WorkerPool::Job> WorkerPool::take_job(Slot& slot) {
   std::shared_ptr<Job> job = std::move(*eligible);
   queue_.erase(eligible);
   ++slot.holding;
-  if (!shareable(job->import, job->render_class, job->scene_text)) slot.solo = true;
+  if (job->import || job->render_class == RenderClass::reference) slot.solo = true;
   if (job->render_class == RenderClass::reference) {
     slot.reference = true;
     peak_reference_in_flight_ = std::max(peak_reference_in_flight_, ++reference_in_flight_);
@@ -506,15 +506,21 @@ void WorkerPool::time_passed(Slot& slot) {
       answer(slot.held[i], RenderOutcome::Status::deadline_exceeded,
              "the request's deadline passed while its worker rendered the request before it");
   if (slot.held.front().kill_at > now) return;
+  std::vector<Held> stopped;  // shutdown() has failed the queue: these fail too
   {
     std::lock_guard lock(mutex_);
     for (std::size_t i = slot.held.size(); i-- > 1;) {
       Held& behind = slot.held[i];
       release_slot(slot, *behind.job);
-      if (!behind.answered) queue_.push_front(behind.job);
+      if (behind.answered) continue;
+      if (stopping_)
+        stopped.push_back(std::move(behind));
+      else
+        queue_.push_front(behind.job);
     }
     slot.held.resize(1);
   }
+  for (Held& each : stopped) answer(each, RenderOutcome::Status::shutting_down, "the server is shutting down");
   lose_worker(slot, RenderOutcome::Status::deadline_exceeded,
               "the render overran the request's deadline; its worker was replaced");
 }
