@@ -55,8 +55,10 @@ struct WorkerPoolOptions {
   std::size_t queue_capacity = 64;  // requests waiting for a worker
   int max_reference = 0;  // workers rendering reference at once; 0: ceil(workers / 2)
   // Requests a worker may hold at once: 1, or 2 to render one while it
-  // encodes the other. Only GL renders share a worker; a reference render
-  // or an import goes to an idle one, and an idle worker is served first.
+  // encodes the other (`glint serve --worker-pipeline`, default 2 there). A
+  // reference render or an import takes its worker alone; the second
+  // request at a worker is a GL render under 64 KiB of scene text, taken
+  // only when no other worker is idle.
   int pipeline = 1;
   std::uint32_t max_frame_bytes = protocol::kMaxFrameBytes;  // a request frame over it is refused (500)
   std::string executable = "/proc/self/exe";
