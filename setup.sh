@@ -20,7 +20,8 @@ PACKAGES=(
 # procps: pgrep, for the scale-out test; clang and libclang-rt-14-dev: the
 # asan stage's ASan + UBSan build and its libFuzzer targets (Debian's clang 14).
 # assimp-testmodels: real model files for the model import tests (docs/MODELS.md).
-TEST_PACKAGES=(curl chromium nginx python3 procps clang libclang-rt-14-dev assimp-testmodels)
+# python3-yaml: tests/deploy/k8s_models_check.py reads the rendered manifests.
+TEST_PACKAGES=(curl chromium nginx python3 python3-yaml procps clang libclang-rt-14-dev assimp-testmodels)
 # Node.js for the browser tests: Debian's nodejs and npm only where no node is
 # installed (a newer Node with its own npm conflicts with Debian's npm).
 command -v node >/dev/null 2>&1 || TEST_PACKAGES+=(nodejs npm)

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Renders every kustomization under docker/k8s with `kubectl kustomize` (no
-# cluster needed) and checks what each overlay must produce. Exit 77 (CTest's
+# cluster needed) and checks what each overlay must produce (the model
+# store's shared claim: tests/deploy/k8s_models_check.py). Exit 77 (CTest's
 # SKIP_RETURN_CODE) with the reason when kubectl is not installed: Debian 12
 # does not package it (it comes from Kubernetes' own apt repository).
 #
@@ -12,6 +13,11 @@ kubectl=${KUBECTL:-kubectl}
 if ! command -v "$kubectl" >/dev/null 2>&1; then
   echo "kustomize: SKIP: kubectl not found (not a Debian 12 package; install it from pkgs.k8s.io to run this test)"
   exit 77
+fi
+# The model-store check parses the YAML: without PyYAML that is a failure, not a skip.
+if ! python3 -c 'import yaml' 2>/dev/null; then
+  echo "kustomize: FAIL: python3 cannot import yaml (Debian: python3-yaml; ./setup.sh test installs it)"
+  exit 1
 fi
 
 failed=0 passed=0
@@ -29,16 +35,33 @@ for d in "${dirs[@]}"; do
     fail "$d: $(cat "$out/$name.err")"
     continue
   fi
-  # every overlay deploys the whole base: the five kinds, once each
-  for kind in Deployment Service HorizontalPodAutoscaler PodDisruptionBudget Ingress; do
+  # every overlay deploys the whole base: the six kinds, once each
+  for kind in Deployment Service HorizontalPodAutoscaler PodDisruptionBudget Ingress PersistentVolumeClaim; do
     n=$(grep -c "^kind: $kind\$" "$out/$name.yaml")
     [[ $n == 1 ]] || fail "$d: $n x kind $kind, expected 1"
   done
   # the base's hardening survives every patch
   grep -q 'readOnlyRootFilesystem: true' "$out/$name.yaml" || fail "$d: lost readOnlyRootFilesystem"
   grep -q '/readyz' "$out/$name.yaml" || fail "$d: lost the readiness probe"
+  # the shared model store: every replica's pod template mounts one
+  # ReadWriteMany claim at the directory glint is told to use (docs/MODELS.md)
+  if ! problems=$(python3 "$root/tests/deploy/k8s_models_check.py" <"$out/$name.yaml" 2>&1); then
+    fail "$d: model store: ${problems//$'\n'/; }"
+    continue
+  fi
   passed=$((passed + 1))
 done
+
+# the model-store check fails where it must: a claim that is ReadWriteOnce, a
+# mount elsewhere than GLINT_MODEL_DIR, glint told another directory
+cpu=$out/docker_k8s_overlays_cpu.yaml
+if [[ -s $cpu ]]; then
+  for mutation in 's/ReadWriteMany/ReadWriteOnce/' 's|mountPath: /var/lib/glint/models|mountPath: /var/lib/glint/other|' \
+                  's|value: /var/lib/glint/models|value: /srv/models|'; do
+    sed "$mutation" "$cpu" | python3 "$root/tests/deploy/k8s_models_check.py" >/dev/null 2>&1 &&
+      fail "k8s_models_check.py passed the cpu overlay changed by $mutation"
+  done
+fi
 
 # what only the GPU overlay adds, and the CPU one must not
 gpu=$out/docker_k8s_overlays_gpu.yaml cpu=$out/docker_k8s_overlays_cpu.yaml

@@ -1,4 +1,5 @@
-# glint as identical, stateless replicas. Each pod: one `glint serve` with
+# glint as identical replicas; their one state, the model store, is a shared
+# volume (models-pvc.yaml). Each pod: one `glint serve` with
 # GLINT_WORKERS render worker processes, non-root, read-only root filesystem.
 apiVersion: apps/v1
 kind: Deployment
@@ -28,6 +29,7 @@ spec:
         runAsNonRoot: true
         runAsUser: 10001
         runAsGroup: 10001
+        fsGroup: 10001  # the model volume writable by glint (where the volume honours it)
         seccompProfile:
           type: RuntimeDefault
       topologySpreadConstraints:
@@ -54,6 +56,10 @@ spec:
               value: "8080"
             - name: GLINT_LOG_FORMAT
               value: json
+            # The model store, shared by every replica: the claim mounted
+            # below (models-pvc.yaml; docs/MODELS.md).
+            - name: GLINT_MODEL_DIR
+              value: /var/lib/glint/models
           resources:
             # An idle process with an llvmpipe EGL display is ~200 MB RSS, and
             # there are 1 + GLINT_WORKERS of them; a 4096x4096 float render
@@ -95,7 +101,12 @@ spec:
           volumeMounts:
             - name: tmp  # MESA_SHADER_CACHE_DIR=/tmp/mesa-shader-cache
               mountPath: /tmp
+            - name: models  # GLINT_MODEL_DIR: writable, shared by every replica
+              mountPath: /var/lib/glint/models
       volumes:
         - name: tmp
           emptyDir:
             sizeLimit: 256Mi
+        - name: models
+          persistentVolumeClaim:
+            claimName: glint-models
