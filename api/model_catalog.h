@@ -10,6 +10,7 @@
 #include <string>
 
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 namespace glint {
 
@@ -35,5 +36,10 @@ class ModelCatalog {
 // the unit sphere (the half-diagonal becomes 1); appended to an object's
 // transform they act first, in model space. Empty bounds: none.
 glm::dmat4 fit_matrix(const glm::dvec3& bounds_min, const glm::dvec3& bounds_max);
+
+// A ModelInfo from its JSON ({"id","format","vertices","triangles","bounds",
+// "fileBytes"}, renderer/model_store.h's info_json), or nullopt if any is
+// missing or of the wrong type.
+std::optional<ModelInfo> info_from_json(const nlohmann::json& json);
 
 }  // namespace glint

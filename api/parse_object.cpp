@@ -4,6 +4,7 @@
 #include <cmath>
 #include <optional>
 
+#include "api/bundled_models.h"
 #include "api/classic_materials.h"
 #include "api/detail.h"
 #include "api/model_catalog.h"
@@ -155,7 +156,8 @@ void read_model_id(Context& ctx, const std::string& pointer, const J& value, Sha
   if (!value.is_string()) return report_wrong_type(ctx, pointer, "string (a model id)", value);
   const std::string& id = value.template get_ref<const std::string&>();
   const ModelCatalog* catalog = ctx.limits().models;
-  const std::optional<ModelInfo> info = catalog != nullptr && !id.empty() ? catalog->find(id) : std::nullopt;
+  std::optional<ModelInfo> info = catalog != nullptr && !id.empty() ? catalog->find(id) : std::nullopt;
+  if (const BundledModel* bundled = info ? nullptr : find_bundled_model(id)) info = bundled->info;  // built in
   if (!info)
     return ctx.report(pointer, "unknown_model",
                       "expected the id of a stored model (upload the file first: POST /v1/models "

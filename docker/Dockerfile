@@ -26,6 +26,8 @@ COPY cmake/ cmake/
 COPY api/ api/
 COPY renderer/ renderer/
 COPY server/ server/
+# presets/*.json and presets/models/ (the bundled models, api/bundled_models.h) are
+# compiled into the binary: the image needs no model file or volume for the presets.
 COPY presets/ presets/
 RUN cmake -S /src -B /build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DBUILD_TESTING=OFF \
  && cmake --build /build --target glint -j"$(nproc)" \

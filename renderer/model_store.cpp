@@ -12,6 +12,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "renderer/bundled_meshes.h"
 #include "renderer/error.h"
 #include "renderer/sha256.h"
 
@@ -249,30 +250,12 @@ nlohmann::json info_json(const ModelInfo& info) {
           {"fileBytes", info.file_bytes}};
 }
 
-std::optional<ModelInfo> info_from_json(const nlohmann::json& json) {
-  try {
-    ModelInfo info;
-    info.id = json.at("id").get<std::string>();
-    info.format = json.at("format").get<std::string>();
-    info.vertices = json.at("vertices").get<std::int64_t>();
-    info.triangles = json.at("triangles").get<std::int64_t>();
-    const auto& bounds = json.at("bounds");
-    for (int k = 0; k < 3; ++k) {
-      info.bounds_min[k] = bounds.at("min").at(k).get<double>();
-      info.bounds_max[k] = bounds.at("max").at(k).get<double>();
-    }
-    info.file_bytes = json.at("fileBytes").get<std::int64_t>();
-    return info;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
 Scene with_model_meshes(const Scene& scene, const ModelLoader& load) {
   Scene out = scene;
   for (Object& object : out.objects) {
     if (object.shape.kind != ShapeKind::model) continue;
-    const std::optional<ModelMesh> mesh = load(object.shape.model);
+    std::optional<ModelMesh> mesh = load(object.shape.model);
+    if (!mesh) mesh = bundled_mesh(object.shape.model);  // built in: never missing
     if (!mesh) throw Error("the model " + object.shape.model + " is no longer stored (removed or evicted)");
     const bool fit = object.shape.fit;
     Shape shape = default_shape(ShapeKind::mesh);

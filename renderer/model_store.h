@@ -65,13 +65,14 @@ class ModelStore : public ModelCatalog {
 // Each "model" object of the scene becomes the "mesh" the stored model is,
 // with fit's matrix appended to its transform (acting first, in model space);
 // the rest is unchanged. `load` returns a model's mesh or nullopt; an id it
-// does not find throws glint::Error (the model was removed after validation).
+// does not find is a bundled model's (renderer/bundled_meshes.h), else throws
+// glint::Error (the model was removed after validation).
 using ModelLoader = std::function<std::optional<ModelMesh>(const std::string& id)>;
 Scene with_model_meshes(const Scene& scene, const ModelLoader& load);
 
 ModelInfo describe_model(const std::string& id, std::string_view file_bytes, ModelFormat format,
                          const ModelMesh& mesh);
 nlohmann::json info_json(const ModelInfo& info);  // {"id","format","vertices","triangles","bounds",...}
-std::optional<ModelInfo> info_from_json(const nlohmann::json& json);
+// info_from_json, its inverse: api/model_catalog.h
 
 }  // namespace glint

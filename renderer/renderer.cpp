@@ -14,6 +14,7 @@
 #include "renderer/framebuffer.h"
 #include "renderer/gl.h"
 #include "renderer/mesh_cache.h"
+#include "renderer/model_store.h"
 #include "renderer/programs.h"
 #include "api/detail.h"
 #include "renderer/reference_renderer.h"
@@ -320,6 +321,11 @@ Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point
   // zero, so the shader's products (and the reference's light_point()) hold
   // just those contributions.
   if (!scene.terms.empty()) return render(select_terms(scene), stats, deadline);
+  // A model still named (not drawn as its mesh by with_model_meshes) is a
+  // bundled one, a preset's; any other throws glint::Error, never a bad draw.
+  if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const Object& object) { return object.shape.kind == ShapeKind::model; }))
+    return render(with_model_meshes(scene, [](const std::string&) { return std::nullopt; }), stats, deadline);
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "api/bundled_models.h"
 #include "renderer/model_import.h"
 #include "renderer/model_store.h"
 #include "server/image_source.h"
@@ -138,6 +139,11 @@ void install_model_routes(httplib::Server& server, Service& service) {
     if (!store_ready(service, res)) return;
     const std::string id = req.matches[1];
     if (std::optional<ModelInfo> info = service.models->find(id)) return send_json(res, 200, info_json(*info));
+    if (const BundledModel* bundled = find_bundled_model(id)) {  // built in, not stored: scenes may name it
+      Json info = info_json(bundled->info);
+      info["bundled"] = bundled->file_name;
+      return send_json(res, 200, info);
+    }
     send_problem(res, unknown_model_problem(id));
   });
 

@@ -68,6 +68,8 @@ class MiniValidator {
     if (keyword == "maximum") return value.get<double>() <= arg.get<double>();
     if (keyword == "exclusiveMinimum") return value.get<double>() > arg.get<double>();
     if (keyword == "exclusiveMaximum") return value.get<double>() < arg.get<double>();
+    if (keyword == "minLength")  // counted in bytes: enough for the ASCII ids it bounds
+      return !value.is_string() || value.get_ref<const std::string&>().size() >= arg.get<std::size_t>();
     if (value.is_array()) return check_array(keyword, arg, value, schema);
     if (value.is_object()) return check_object(keyword, arg, value, schema);
     if (kArrayKeywords.contains(keyword) || kObjectKeywords.contains(keyword)) return true;

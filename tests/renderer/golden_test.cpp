@@ -1,6 +1,7 @@
-// Golden images: every preset (tests/golden/presets/<name>.png) and every
+// Golden images: every preset (tests/golden/presets/<name>.png), every
 // case (tests/golden/cases/<case>/scene.json + expected.png; what each pins
-// is in tests/golden/README.md), compared with OpenImageIO's
+// is in tests/golden/README.md) and every model case (tests/golden/models/,
+// files of assimp-testmodels), compared with OpenImageIO's
 // ImageBufAlgo::compare.
 //
 // Tolerances (8-bit levels, per channel):
@@ -27,13 +28,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "api/parse.h"
 #include "api/presets.h"
 #include "renderer/image_io.h"
+#include "renderer/model_store.h"
 #include "renderer/renderer.h"
+#include "tests/renderer/model_test_files.h"
 #include "tests/renderer/shared_renderer.h"
 
 namespace glint {
@@ -65,11 +69,18 @@ void write_png(const fs::path& path, const Image& image) {
 }
 
 // Renders the scene and compares it with the golden PNG at `expected_path`.
-void check_golden(const nlohmann::json& document, const fs::path& expected_path, const std::string& name) {
+// A model a scene names is a bundled one (presets/models/) unless `models`
+// and `meshes` (the case's files, tests/golden/models/) know it.
+void check_golden(const nlohmann::json& document, const fs::path& expected_path, const std::string& name,
+                  const ModelCatalog* models = nullptr, const ModelLoader& meshes = {}) {
   Renderer& renderer = shared_renderer();
-  ParseResult parsed = parse_scene(document, renderer.gl_limits());
+  Limits limits = renderer.gl_limits();
+  limits.models = models;
+  ParseResult parsed = parse_scene(document, limits);
   ASSERT_TRUE(parsed.ok()) << name << ": " << to_string(parsed.problems.front());
-  Scene scene = *parsed.scene;
+  Scene scene = with_model_meshes(*parsed.scene, [&](const std::string& id) {
+    return meshes ? meshes(id) : std::nullopt;
+  });
   scene.format = ImageFormat::png;
   const Image actual = renderer.render(scene);
   if (std::getenv("GLINT_UPDATE_GOLDENS") != nullptr) {
@@ -141,9 +152,10 @@ TEST_P(GoldenCase, MatchesExpectedImage) {
   check_golden(nlohmann::json::parse(text.str()), dir / "expected.png", GetParam());
 }
 
-std::vector<std::string> case_names() {
+// The folders of tests/golden/<folder>/ that hold a scene.json, sorted.
+std::vector<std::string> case_names(const char* folder = "cases") {
   std::vector<std::string> names;
-  for (const auto& entry : fs::directory_iterator(kGoldenDir / "cases"))
+  for (const auto& entry : fs::directory_iterator(kGoldenDir / folder))
     if (fs::exists(entry.path() / "scene.json")) names.push_back(entry.path().filename().string());
   std::sort(names.begin(), names.end());
   return names;
@@ -151,21 +163,74 @@ std::vector<std::string> case_names() {
 
 INSTANTIATE_TEST_SUITE_P(Cases, GoldenCase, ::testing::ValuesIn(case_names()), test_name);
 
+// The model cases (tests/golden/models/<case>/): scene.json names each model
+// by a name that models.json maps to a file of Debian's assimp-testmodels
+// (installed by ./setup.sh test, never committed), imported here as the CLI's
+// --model NAME=FILE does. Without the package they fail, saying so: a golden
+// that is not compared is not passed.
+class CaseModels : public ModelCatalog {
+ public:
+  std::optional<ModelInfo> find(const std::string& id) const override {
+    const auto found = named_.find(id);
+    return found != named_.end() ? std::optional<ModelInfo>(found->second.first) : std::nullopt;
+  }
+  std::optional<ModelMesh> mesh(const std::string& id) const {
+    const auto found = named_.find(id);
+    return found != named_.end() ? std::optional<ModelMesh>(found->second.second) : std::nullopt;
+  }
+  // Imports the file (relative to the package's models folder) as `name`.
+  void add(const std::string& name, const std::string& relative) {
+    const std::string bytes = test::model_file(relative);
+    ASSERT_FALSE(bytes.empty()) << test::kAssimpModels << "/" << relative << " is missing or empty";
+    const std::size_t dot = relative.rfind('.');
+    ModelImport imported = import_model(bytes, format_from_name(relative.substr(dot)), {});
+    ASSERT_TRUE(imported.mesh) << relative << ": " << imported.code << ": " << imported.message;
+    named_[name] = {describe_model(name, bytes, imported.format, *imported.mesh), std::move(*imported.mesh)};
+  }
+
+ private:
+  std::map<std::string, std::pair<ModelInfo, ModelMesh>> named_;
+};
+
+class GoldenModel : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GoldenModel, MatchesExpectedImage) {
+  ASSERT_TRUE(test::have_assimp_models())
+      << "assimp-testmodels is not installed (" << test::kAssimpModels
+      << " missing): ./setup.sh test installs it; these goldens draw its files";
+  const fs::path dir = kGoldenDir / "models" / GetParam();
+  std::ifstream scene_in(dir / "scene.json"), models_in(dir / "models.json");
+  ASSERT_TRUE(scene_in && models_in) << dir << " needs scene.json and models.json";
+  CaseModels models;
+  const nlohmann::json files = nlohmann::json::parse(models_in);
+  for (const auto& [name, file] : files.items()) {
+    models.add(name, file.get<std::string>());
+    if (HasFatalFailure()) return;
+  }
+  check_golden(nlohmann::json::parse(scene_in), dir / "expected.png", "model-" + GetParam(), &models,
+               [&](const std::string& id) { return models.mesh(id); });
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, GoldenModel, ::testing::ValuesIn(case_names("models")), test_name);
+
 // Cases are named by what they pin (tests/golden/README.md), so coverage is
 // read from their scenes: every shape kind is drawn by some case in each of
 // the three shade models.
 TEST(GoldenSuite, CoversEveryPresetAndShape) {
   EXPECT_GE(preset_names().size(), 9u);
   std::set<std::string> drawn;  // "sphere/phong"
-  for (const std::string& name : case_names()) {
-    std::ifstream in(kGoldenDir / "cases" / name / "scene.json");
+  std::vector<fs::path> scenes;
+  for (const std::string& name : case_names()) scenes.push_back(kGoldenDir / "cases" / name / "scene.json");
+  for (const std::string& name : case_names("models")) scenes.push_back(kGoldenDir / "models" / name / "scene.json");
+  for (const fs::path& path : scenes) {
+    std::ifstream in(path);
     const nlohmann::json scene = nlohmann::json::parse(in);
     for (const nlohmann::json& object : scene.value("objects", nlohmann::json::array()))
       drawn.insert(object.value("shape", "") + "/" +
                    object.value("shadeModel", scene.value("shadeModel", "smooth")));
   }
   for (const char* shape : {"sphere", "cube", "cone", "cylinder", "torus", "disk", "square", "teapot",
-                            "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh"})
+                            "tetrahedron", "octahedron", "dodecahedron", "icosahedron", "mesh", "model"})
     for (const char* shade : {"flat", "smooth", "phong"})
       EXPECT_TRUE(drawn.count(std::string(shape) + "/" + shade)) << shape << " in " << shade;
 }
