@@ -3,6 +3,7 @@
 #include <cstring>
 #include <sstream>
 
+#include "renderer/bundled_meshes.h"
 #include "renderer/error.h"
 #include "renderer/model_store.h"
 #include "renderer/sha256.h"
@@ -79,6 +80,7 @@ std::string shape_cache_key(const Shape& s) {
 
 Shape MeshCache::load_model(const std::string& id) {
   std::optional<ModelMesh> mesh = load_model_ ? load_model_(id) : std::nullopt;
+  if (!mesh) mesh = bundled_mesh(id);  // built in (api/bundled_models.h)
   if (!mesh) throw Error("the model " + id + " is not stored (removed or evicted, or no model store)");
   ++model_loads_;
   return model_mesh_shape(*mesh);

@@ -37,8 +37,8 @@ class MeshCache {
 
   // Tessellates and uploads on a miss. The mesh stays valid until the next
   // get() (GL defers the deletion of buffers a queued draw still reads).
-  // A "model" shape is loaded through the model loader on a miss only; with
-  // no loader, or a model it does not find, get() throws glint::Error.
+  // A "model" shape is loaded through the model loader on a miss only (a
+  // bundled model from the binary); one found nowhere throws glint::Error.
   const GpuMesh& get(const Shape& shape);
   void set_model_loader(ModelLoader loader) { load_model_ = std::move(loader); }
   std::uint64_t model_loads() const { return model_loads_; }

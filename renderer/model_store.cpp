@@ -12,6 +12,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "api/bundled_models.h"
+#include "renderer/bundled_meshes.h"
 #include "renderer/error.h"
 #include "renderer/sha256.h"
 
@@ -249,25 +251,6 @@ nlohmann::json info_json(const ModelInfo& info) {
           {"fileBytes", info.file_bytes}};
 }
 
-std::optional<ModelInfo> info_from_json(const nlohmann::json& json) {
-  try {
-    ModelInfo info;
-    info.id = json.at("id").get<std::string>();
-    info.format = json.at("format").get<std::string>();
-    info.vertices = json.at("vertices").get<std::int64_t>();
-    info.triangles = json.at("triangles").get<std::int64_t>();
-    const auto& bounds = json.at("bounds");
-    for (int k = 0; k < 3; ++k) {
-      info.bounds_min[k] = bounds.at("min").at(k).get<double>();
-      info.bounds_max[k] = bounds.at("max").at(k).get<double>();
-    }
-    info.file_bytes = json.at("fileBytes").get<std::int64_t>();
-    return info;
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
 namespace {
 
 // fit's matrix (the model centred and scaled into the unit sphere) as the
@@ -299,7 +282,8 @@ Scene with_model_meshes(const Scene& scene, const ModelLoader& load) {
   Scene out = scene;
   for (Object& object : out.objects) {
     if (object.shape.kind != ShapeKind::model) continue;
-    const std::optional<ModelMesh> mesh = load(object.shape.model);
+    std::optional<ModelMesh> mesh = load ? load(object.shape.model) : std::nullopt;
+    if (!mesh) mesh = bundled_mesh(object.shape.model);  // built in: never missing
     if (!mesh) no_longer_stored(object.shape.model);
     const bool fit = object.shape.fit;
     object.shape = model_mesh_shape(*mesh);
@@ -311,11 +295,12 @@ Scene with_model_meshes(const Scene& scene, const ModelLoader& load) {
   return out;
 }
 
-Scene with_model_fits(const Scene& scene, const ModelCatalog& catalog) {
+Scene with_model_fits(const Scene& scene, const ModelCatalog* catalog) {
   Scene out = scene;
   for (Object& object : out.objects) {
     if (object.shape.kind != ShapeKind::model || !object.shape.fit) continue;
-    const std::optional<ModelInfo> info = catalog.find(object.shape.model);
+    std::optional<ModelInfo> info = catalog != nullptr ? catalog->find(object.shape.model) : std::nullopt;
+    if (const BundledModel* bundled = info ? nullptr : find_bundled_model(object.shape.model)) info = bundled->info;
     if (!info) no_longer_stored(object.shape.model);
     append_fit(object, info->bounds_min, info->bounds_max);
     object.shape.fit = false;  // applied: with_model_meshes() must not apply it again

@@ -322,6 +322,13 @@ Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point
   // zero, so the shader's products (and the reference's light_point()) hold
   // just those contributions.
   if (!scene.terms.empty()) return render(select_terms(scene), stats, deadline);
+  // A model whose fit is still to apply (a scene not through
+  // with_model_fits(): a preset's bundled model, as warm_up() draws it) gets
+  // it from the bundled models' bounds; any other throws glint::Error, never
+  // a bad draw.
+  if (std::any_of(scene.objects.begin(), scene.objects.end(),
+                  [](const Object& object) { return object.shape.kind == ShapeKind::model && object.shape.fit; }))
+    return render(with_model_fits(scene, nullptr), stats, deadline);
   RenderStats local;
   RenderStats& out = stats ? *stats : local;
   out = {};

@@ -109,8 +109,9 @@ class Renderer {
 
   // Where "model" shapes come from (the model store's load_mesh): the GL
   // path loads a model only when its buffers are not cached already, by its
-  // id; a reference render loads every model it draws. A scene with models
-  // needs one, and with_model_fits() (renderer/model_store.h) applied.
+  // id; a reference render loads every model it draws. A scene with stored
+  // models needs one, and with_model_fits() (renderer/model_store.h)
+  // applied; bundled models (api/bundled_models.h) need neither.
   void set_model_loader(ModelLoader loader);
 
   CacheStats cache_stats() const;

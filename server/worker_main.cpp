@@ -47,8 +47,8 @@ Limits trusted_limits(const Renderer& renderer) {
 // store's bounds; the renderer reads a model's mesh only when its buffers are
 // not cached already (a model removed since the HTTP process validated the
 // scene is a render_failed).
-Scene drawable(const Scene& scene, const ModelStore* store) {
-  return store != nullptr ? with_model_fits(scene, *store) : scene;
+Scene drawable(const Scene& scene, const ModelStore* store) {  // store may be null
+  return with_model_fits(scene, store);
 }
 
 // A request half served: the GL thread's part (parse, render, readback)

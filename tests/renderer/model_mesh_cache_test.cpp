@@ -71,7 +71,7 @@ class ModelMeshCache : public ::testing::Test {
     EXPECT_TRUE(parsed.ok()) << (parsed.ok() ? "" : to_string(parsed.problems.front()));
     return parsed.ok() ? *parsed.scene : Scene{};
   }
-  Image lazily(const Scene& s) { return test::shared_renderer().render(with_model_fits(s, store_)); }
+  Image lazily(const Scene& s) { return test::shared_renderer().render(with_model_fits(s, &store_)); }
   Image eagerly(const Scene& s) {
     return test::shared_renderer().render(
         with_model_meshes(s, [this](const std::string& id) { return store_.load_mesh(id); }));
@@ -112,7 +112,7 @@ TEST_F(ModelMeshCache, ReadsTheStoreOnceForEveryViewAndShadeModel) {
 
 TEST_F(ModelMeshCache, FitIsAppliedOnceFromTheStoredBounds) {
   const Scene s = scene("smooth");
-  const Scene fitted = with_model_fits(s, store_);
+  const Scene fitted = with_model_fits(s, &store_);
   ASSERT_EQ(fitted.objects.size(), 1u);
   EXPECT_EQ(fitted.objects[0].shape.kind, ShapeKind::model);
   EXPECT_FALSE(fitted.objects[0].shape.fit);
