@@ -32,6 +32,7 @@ import re
 import socket
 import statistics
 import struct
+import subprocess
 import sys
 import tempfile
 import threading
@@ -42,6 +43,7 @@ import zlib
 from glint_process import HOST, MIB, SOURCE, Server, tree_rss
 
 SPHERE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
+GLINT, MODEL_DIR = None, None  # the binary and the server's model store (main)
 
 
 # ---------------------------------------------------------------- the server
@@ -351,16 +353,25 @@ def obj_64mib():
     return text.encode()
 
 
-@functools.cache
 def stl_64mib():
     """A binary STL just under 64 MiB: 1.34M triangles, its vertices shared."""
-    verts, tris = grid_triangles(818)
+    return stl_grid(818)
+
+
+@functools.cache
+def stl_grid(n):
+    verts, tris = grid_triangles(n)
     pack = struct.Struct("<12fH").pack
     out = bytearray(b"glint hostile grid".ljust(80, b" ")) + struct.pack("<I", len(tris))
     for a, b, c in tris:
         out += pack(0, 0, 0, *verts[a], *verts[b], *verts[c], 0)
     assert len(out) < 64 * MIB, len(out)
     return bytes(out)
+
+
+def explain_stl():
+    """Another grid than the upload case's (that one must be a new file)."""
+    return stl_grid(816)
 
 
 def post_model(body, content_type):
@@ -379,8 +390,8 @@ def case_model(make, content_type, what):
 
 
 def case_explain_model(port):
-    """/v1/explain of the 1.8M-triangle OBJ drawn twice (3.6M of the 4M triangles allowed)."""
-    model = "sha256:" + hashlib.sha256(obj_64mib()).hexdigest()
+    """/v1/explain of a 1.33M-triangle STL drawn twice (2.7M of the 4M triangles allowed)."""
+    model = "sha256:" + hashlib.sha256(explain_stl()).hexdigest()
     scene = sphere(256, objects=[{"shape": "model", "model": model},
                                  {"shape": "model", "model": model, "transform": [{"translate": [0, 0, -0.5]}]}])
     body = dumps({"scene": scene, "x": 128, "y": 128})
@@ -389,7 +400,14 @@ def case_explain_model(port):
 
 
 def prepare_explain_model(port):
-    exchange(port, post_model(obj_64mib(), "model/obj"), timeout=120, limit=MIB)  # stored (200 if already)
+    """Stored by the CLI straight into the server's store: no upload, whose
+    buffers the server would keep, runs before the explanation is measured."""
+    path = os.path.join(MODEL_DIR.name, "explain-grid.stl")
+    with open(path, "wb") as f:
+        f.write(explain_stl())
+    subprocess.run([GLINT, "models", "add", path, "--model-dir", MODEL_DIR.name], check=True,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=300)
+    os.remove(path)
 
 
 case_explain_model.prepare = prepare_explain_model
@@ -563,9 +581,9 @@ CASES = {
     "problems-60k": case_many_problems,
     "connections-3000": case_connections,
     "uri-64KiB": case_long_url_query,
+    "explain-2.7M-triangles": case_explain_model,
     "model-obj-64MiB": case_model(obj_64mib, "model/obj", "POST /v1/models of a 64 MiB OBJ (1.8M triangles)."),
     "model-stl-64MiB": case_model(stl_64mib, "model/stl", "POST /v1/models of a 64 MiB binary STL (1.34M triangles)."),
-    "explain-3.6M-triangles": case_explain_model,
 }
 
 
@@ -664,8 +682,9 @@ def main():
     parser.add_argument("serve_args", nargs="*", help="extra glint serve flags (after --)")
     args = parser.parse_args()
     names = args.only.split(",") if args.only else list(CASES)
-    model_dir = tempfile.TemporaryDirectory(prefix="glint-hostile-models-")
-    server = Server(args.glint, ["--workers", "2", "--model-dir", model_dir.name] + args.serve_args, "hostile")
+    global GLINT, MODEL_DIR
+    GLINT, MODEL_DIR = args.glint, tempfile.TemporaryDirectory(prefix="glint-hostile-models-")
+    server = Server(args.glint, ["--workers", "2", "--model-dir", MODEL_DIR.name] + args.serve_args, "hostile")
     rows = []
     try:
         before = normal_load(server.port)
