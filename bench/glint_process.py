@@ -100,3 +100,19 @@ def descendants(root):
 def tree_rss(root):
     """Sum of VmRSS (bytes) over root and its descendants."""
     return rss(root) + sum(rss(pid) for pid in descendants(root))
+
+
+def write_generated(path, name, text):
+    """Replaces what stands between the `<!-- BEGIN GENERATED: name -->` and
+    `<!-- END GENERATED: name -->` markers of `path` with `text`, headed by
+    the machine it was measured on and the date."""
+    begin, end = f"<!-- BEGIN GENERATED: {name} -->", f"<!-- END GENERATED: {name} -->"
+    with open(path) as f:
+        document = f.read()
+    head, rest = document.split(begin, 1)
+    _, tail = rest.split(end, 1)
+    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")), "?")
+    machine = (f"Machine: {os.cpu_count()} CPUs ({cpu}), load average {os.getloadavg()[0]:.1f} at the end of the "
+               f"run; {time.strftime('%Y-%m-%d %H:%M %Z')}.")
+    with open(path, "w") as f:
+        f.write(head + begin + "\n" + machine + "\n\n" + text.strip() + "\n" + end + tail)

@@ -40,7 +40,7 @@ import time
 import urllib.parse
 import zlib
 
-from glint_process import HOST, MIB, SOURCE, Server, tree_rss
+from glint_process import HOST, MIB, SOURCE, Server, tree_rss, write_generated
 
 SPHERE = os.path.join(SOURCE, "bench", "scenes", "sphere-64x32-1light.json")
 GLINT, MODEL_DIR = None, None  # the binary and the server's model store (main)
@@ -654,23 +654,6 @@ def markdown(rows, before, after):
     return "\n".join(lines)
 
 
-BEGIN, END = "<!-- BEGIN GENERATED: hostile -->", "<!-- END GENERATED: hostile -->"
-
-
-def write_docs(path, table):
-    """The table between the markers, with the machine it ran on."""
-    with open(path) as f:
-        text = f.read()
-    head, rest = text.split(BEGIN, 1)
-    _, tail = rest.split(END, 1)
-    cpu = next((line.split(":", 1)[1].strip() for line in open("/proc/cpuinfo") if line.startswith("model name")), "?")
-    load = os.getloadavg()[0]
-    machine = (f"Machine: {os.cpu_count()} CPUs ({cpu}), load average {load:.1f} at the end of the run; "
-               f"`python3 bench/hostile.py --write-docs docs/RELIABILITY.md`, {time.strftime('%Y-%m-%d')}.")
-    with open(path, "w") as f:
-        f.write(head + BEGIN + "\n" + machine + "\n\n" + table + "\n" + END + tail)
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--glint", default=os.path.join(SOURCE, "build", "server", "glint"))
@@ -705,7 +688,8 @@ def main():
     if args.markdown:
         print(table)
     if args.write_docs:
-        write_docs(args.write_docs, table)
+        write_generated(args.write_docs, "hostile",
+                        f"`python3 bench/hostile.py --write-docs docs/RELIABILITY.md`\n\n{table}")
     failed = [r for r in rows if not r["server_alive"]]
     return 1 if failed else 0
 

@@ -30,8 +30,10 @@ Python 3 standard library only; 127.0.0.1 only; every wait bounded.
       [--no-cache] [--rounds 1] [--pipeline 1,2] [--scenes sphere-64x32-1light,...] [--sizes 256,512,1024]
 """
 import argparse
+import contextlib
 import functools
 import http.client
+import io
 import json
 import os
 import re
@@ -43,7 +45,7 @@ import threading
 import time
 import urllib.request
 
-from glint_process import SOURCE, Server
+from glint_process import SOURCE, Server, write_generated
 
 SIZES = (256, 512, 1024)
 SCENES = ("sphere-64x32-1light", "torus-8lights-phong", "teddy-bear")
@@ -194,7 +196,36 @@ def main():
     parser.add_argument("--pipeline", default="1,2", help="--worker-pipeline values to compare (default 1,2)")
     parser.add_argument("--scenes", default=",".join(SCENES), help="comma-separated (default all three)")
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="comma-separated (default 256,512,1024)")
+    parser.add_argument("--write-docs", metavar="FILE",
+                        help="also write the tables between FILE's GENERATED: http_bench markers (docs/PERFORMANCE.md)")
     args = parser.parse_args()
+    if args.write_docs:
+        printed = io.StringIO()
+        with contextlib.redirect_stdout(Tee(sys.stdout, printed)):
+            measure(args)
+        tables = "\n".join(line for line in printed.getvalue().splitlines() if line.startswith("|") or not line)
+        write_generated(args.write_docs, "http_bench", "`python3 bench/http_bench.py " + " ".join(sys.argv[1:]) +
+                        "`\n" + re.sub(r"\n{3,}", "\n\n", tables))
+    else:
+        measure(args)
+
+
+class Tee:
+    """Writes to each of its streams."""
+
+    def __init__(self, *streams):
+        self.streams = streams
+
+    def write(self, text):
+        for stream in self.streams:
+            stream.write(text)
+
+    def flush(self):
+        for stream in self.streams:
+            stream.flush()
+
+
+def measure(args):
     pipelines = [int(p) for p in args.pipeline.split(",")]
     scenes = args.scenes.split(",")
     sizes = [int(size) for size in args.sizes.split(",")]
