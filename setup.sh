@@ -92,7 +92,9 @@ ASAN_ENV=(
   LSAN_OPTIONS=suppressions=$PWD/cmake/lsan.supp:print_suppressions=0
   UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 )
-ASAN_SERVER_SUITES='Http*:Cli*:Readme*:ServeOptions*:Protocol*'
+# Less one: the import budget's refusal (RLIMIT_DATA) is ASan's own allocator
+# failing to map, which it reports and aborts on; the dev build tests it.
+ASAN_SERVER_SUITES='Http*:Cli*:Readme*:ServeOptions*:Protocol*:-HttpModelLimits.AnImportPastItsMemory*'
 # server_tests from the dev build against build-asan's glint; reports of its
 # children go to a log folder, which must stay empty.
 asan_server_tests() {

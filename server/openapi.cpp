@@ -146,7 +146,8 @@ void model_paths(Json& paths) {
           {"400", problem_response("an empty or unreadable body")},
           {"413", problem_response("model_too_large: the file is over --max-model-bytes")},
           {"422", problem_response("unsupported_format, invalid_model, no_triangles, too_many_vertices, "
-                                   "too_many_triangles (over --max-triangles), import_crashed")},
+                                   "too_many_triangles (over --max-triangles), import_memory_exceeded (over "
+                                   "--max-import-memory), import_crashed")},
           {"503", response_ref("Unavailable")}}}}},
       {"get", {{"operationId", "listModels"},
                {"summary", "The stored models, most recently used first"},
