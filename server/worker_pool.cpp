@@ -25,8 +25,8 @@ namespace {
 constexpr auto kHelloTimeout = std::chrono::seconds(60);
 constexpr auto kRestartBackoff = std::chrono::seconds(1);
 // A reference render checks the deadline itself and answers within a pixel's
-// time of it: its worker is given this long past the deadline to say so
-// before it is killed. A GL draw cannot be interrupted: its worker is killed
+// time of it, an import kills its child at it: their worker is given this
+// long past the deadline to say so before it is killed. A GL draw cannot be interrupted: its worker is killed
 // at the deadline.
 constexpr auto kCooperativeGrace = std::chrono::milliseconds(500);
 // A request shares a worker only when its frame is small: a large one could
@@ -396,7 +396,10 @@ bool WorkerPool::send_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   Held held{shared_job, next_id_++, {}, job.deadline, false};
   const Clock::time_point now = Clock::now();
   held.outcome.queue_ms = ms_between(job.enqueued, now);
-  if (job.render_class == RenderClass::reference) held.kill_at += kCooperativeGrace;
+  // Both stop themselves at the deadline and answer too_late: a reference
+  // render between pixels, an import by killing its child process
+  // (server/import_child.h). The grace keeps their worker.
+  if (job.render_class == RenderClass::reference || job.import) held.kill_at += kCooperativeGrace;
   // Not sent: the worker stays, the job is answered now.
   auto refuse = [&](RenderOutcome::Status status, std::string error) {
     {

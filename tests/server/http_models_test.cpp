@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "http_expect.h"
 #include "server_process.h"
 #include "tests/renderer/model_test_files.h"
 
@@ -246,6 +247,27 @@ TEST(HttpModelLimits, AnImportPastItsMemoryIsAProblemAndTheWorkerStays) {
   auto listed = client.Get("/v1/models");
   ASSERT_TRUE(listed && listed->status == 200);
   EXPECT_EQ(Json::parse(listed->body)["models"].size(), 1u);
+  server.stop(SIGTERM);
+  fs::remove_all(dir);
+}
+
+// An import past its deadline is stopped by its worker (the child killed),
+// answered 503, and the worker, with its GL context, is kept.
+TEST(HttpModelLimits, AnImportPastItsDeadlineIsStoppedAndTheWorkerStays) {
+  const std::string dir = temp_model_dir("deadline");
+  ServerProcess server({"--workers", "1", "--model-dir", dir, "--deadline-ms", "100"});
+  ASSERT_TRUE(server.wait_ready()) << server.stderr_text();
+  auto client = server.client();
+  client.set_read_timeout(60);
+  auto late = client.Post("/v1/models", grid_obj(600), "model/obj");  // 720,000 triangles: seconds of Assimp
+  ASSERT_TRUE(late);
+  EXPECT_EQ(late->status, 503) << late->body;
+  // Once the worker has answered the stopped import, it is still the first one.
+  ASSERT_TRUE(eventually([&] { return metrics_value(client, "glint_renders_in_flight") == 0.0; }));
+  EXPECT_EQ(metrics_value(client, "glint_worker_restarts_total"), 0.0);
+  auto listed = client.Get("/v1/models");
+  ASSERT_TRUE(listed && listed->status == 200);
+  EXPECT_EQ(Json::parse(listed->body)["models"].size(), 0u) << "nothing of the stopped import was stored";
   server.stop(SIGTERM);
   fs::remove_all(dir);
 }
