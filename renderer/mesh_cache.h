@@ -41,6 +41,7 @@ class MeshCache {
   // bundled model from the binary); one found nowhere throws glint::Error.
   const GpuMesh& get(const Shape& shape);
   void set_model_loader(ModelLoader loader) { load_model_ = std::move(loader); }
+  const ModelLoader& model_loader() const { return load_model_; }
   std::uint64_t model_loads() const { return model_loads_; }
   void end_frame();  // releases the meshes too large to keep
   std::uint64_t uploads() const { return uploads_; }

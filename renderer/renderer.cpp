@@ -183,7 +183,6 @@ struct Renderer::Impl {
   ProgramCache programs;
   MeshCache meshes;
   FramebufferCache framebuffers;
-  ModelLoader load_model;  // for reference renders (the mesh cache has its own)
   bool uber_shader;
 
   explicit Impl(const RendererOptions& options)
@@ -337,7 +336,7 @@ Image Renderer::render(const Scene& scene, RenderStats* stats, Clock::time_point
     const auto start = Clock::now();
     const bool models = std::any_of(scene.objects.begin(), scene.objects.end(),
                                     [](const Object& object) { return object.shape.kind == ShapeKind::model; });
-    Image image = render_reference(models ? with_model_meshes(scene, impl_->load_model) : scene,
+    Image image = render_reference(models ? with_model_meshes(scene, impl_->meshes.model_loader()) : scene,
                                    {.deadline = deadline});
     out.timings.render_ms = ms_since(start);
     return image;
@@ -360,10 +359,7 @@ WarmUpStats Renderer::warm_up() {
   return stats;
 }
 
-void Renderer::set_model_loader(ModelLoader loader) {
-  impl_->load_model = loader;
-  impl_->meshes.set_model_loader(std::move(loader));
-}
+void Renderer::set_model_loader(ModelLoader loader) { impl_->meshes.set_model_loader(std::move(loader)); }
 
 CacheStats Renderer::cache_stats() const {
   CacheStats stats;

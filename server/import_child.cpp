@@ -25,8 +25,6 @@ namespace {
 using protocol::RenderResponse;
 using protocol::RenderStatus;
 
-std::string answer_text(const nlohmann::json& answer) { return answer.dump(); }
-
 RenderResponse answered(const protocol::ImportRequest& request, const std::string& text) {
   RenderResponse response;
   response.id = request.id;
@@ -35,7 +33,7 @@ RenderResponse answered(const protocol::ImportRequest& request, const std::strin
 }
 
 RenderResponse problem(const protocol::ImportRequest& request, const std::string& code, const std::string& message) {
-  return answered(request, answer_text({{"problem", {{"code", code}, {"message", message}}}}));
+  return answered(request, nlohmann::json{{"problem", {{"code", code}, {"message", message}}}}.dump());
 }
 
 // Imported and stored, in this (child) process. A store that cannot write
@@ -50,8 +48,9 @@ RenderResponse import_here(ModelStore* store, const protocol::ImportRequest& req
       import_model(request.file_bytes, format, ModelImportLimits{request.max_vertices, request.max_triangles});
   if (!imported.mesh) return problem(request, imported.code, imported.message);
   try {
-    return answered(request, answer_text({{"model", info_json(store->put(request.file_bytes, imported.format,
-                                                                          *imported.mesh))}}));
+    return answered(request,
+                    nlohmann::json{{"model", info_json(store->put(request.file_bytes, imported.format, *imported.mesh))}}
+                        .dump());
   } catch (const std::exception& error) {
     RenderResponse response;
     response.id = request.id;

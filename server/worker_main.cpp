@@ -190,25 +190,23 @@ void encode_and_write(Handoff& handoff) {
   handoff.stop();
 }
 
-// `glint worker [--model-dir DIR]`: the store it reads models from and
-// writes imports to; none given: no models.
-std::unique_ptr<ModelStore> open_store(int argc, char** argv) {
-  for (int i = 2; i + 1 < argc; ++i) {
-    if (std::string_view(argv[i]) != "--model-dir") continue;
-    try {
-      return std::make_unique<ModelStore>(argv[i + 1]);
-    } catch (const std::exception& error) {
-      std::fprintf(stderr, "glint worker: %s\n", error.what());
-    }
-  }
+// The value after `name` among the worker's arguments (`glint worker
+// [--model-dir DIR] [--max-import-memory BYTES]`), or null.
+const char* flag_value(int argc, char** argv, std::string_view name) {
+  for (int i = 2; i + 1 < argc; ++i)
+    if (std::string_view(argv[i]) == name) return argv[i + 1];
   return nullptr;
 }
 
-// `--NAME N` among the worker's arguments, else `fallback`.
-std::int64_t flag_value(int argc, char** argv, std::string_view name, std::int64_t fallback) {
-  for (int i = 2; i + 1 < argc; ++i)
-    if (std::string_view(argv[i]) == name) return std::strtoll(argv[i + 1], nullptr, 10);
-  return fallback;
+// The store it reads models from and writes imports to; none given: no models.
+std::unique_ptr<ModelStore> open_store(const char* directory) {
+  if (directory == nullptr) return nullptr;
+  try {
+    return std::make_unique<ModelStore>(directory);
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "glint worker: %s\n", error.what());
+    return nullptr;
+  }
 }
 
 }  // namespace
@@ -247,8 +245,10 @@ int run_worker_command(int argc, char** argv) {
                  hello.ok ? "lost the server" : hello.error.c_str());
     return 1;
   }
-  const std::unique_ptr<ModelStore> store = open_store(argc, argv);
-  const std::int64_t max_import_memory = flag_value(argc, argv, "--max-import-memory", kDefaultMaxImportMemory);
+  const std::unique_ptr<ModelStore> store = open_store(flag_value(argc, argv, "--model-dir"));
+  const char* import_memory = flag_value(argc, argv, "--max-import-memory");
+  const std::int64_t max_import_memory =
+      import_memory != nullptr ? std::strtoll(import_memory, nullptr, 10) : kDefaultMaxImportMemory;
   if (store) renderer->set_model_loader([&store](const std::string& id) { return store->load_mesh(id); });
   Limits limits = trusted_limits(*renderer);
   limits.models = store.get();
