@@ -129,18 +129,30 @@ TEST(WorkerPipeline, AReferenceRenderTakesItsWorkerAlone) {
   EXPECT_EQ(pool.restarts(), 0u);
 }
 
+// The heavy render sent to the pool's one worker, then a light one held
+// behind it at the same worker.
+struct HeldTwo {
+  std::future<RenderOutcome> heavy, light;
+};
+HeldTwo hold_two(WorkerPool& pool, Clock::time_point heavy_deadline, const std::string& light_scene,
+                 Clock::time_point light_deadline) {
+  HeldTwo held;
+  held.heavy = start(pool, kHeavy, heavy_deadline);
+  EXPECT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 1; }));
+  held.light = start(pool, light_scene, light_deadline);
+  EXPECT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 2; }));
+  return held;
+}
+
 TEST(WorkerPipeline, AWorkerKilledHoldingTwoFailsBothAndIsReplaced) {
   WorkerPool pool(pool_options(1, 2));
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   const std::vector<std::uint8_t> expected = alone(pool, 5);
   const pid_t pid = pool.workers()[0].pid;
-  std::future<RenderOutcome> heavy = start(pool, kHeavy, in(120s));
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 1; }));
-  std::future<RenderOutcome> light = start(pool, small(5), in(120s));
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 2; }));
+  HeldTwo held = hold_two(pool, in(120s), small(5), in(120s));
   ASSERT_EQ(::kill(pid, SIGKILL), 0);
-  EXPECT_EQ(heavy.get().status, Status::worker_crashed);
-  EXPECT_EQ(light.get().status, Status::worker_crashed);
+  EXPECT_EQ(held.heavy.get().status, Status::worker_crashed);
+  EXPECT_EQ(held.light.get().status, Status::worker_crashed);
   EXPECT_EQ(pool.restarts(), 1u);
   ASSERT_TRUE(test::eventually([&] { return pool.ready() && pool.workers()[0].pid != pid; }));
   EXPECT_EQ(alone(pool, 5), expected);
@@ -150,14 +162,11 @@ TEST(WorkerPipeline, AnOverrunFailsItsRequestAndTheOneBehindIsRenderedAgain) {
   WorkerPool pool(pool_options(1, 2));
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   const std::vector<std::uint8_t> expected = alone(pool, 6);
-  std::future<RenderOutcome> heavy = start(pool, kHeavy, in(500ms));  // its render alone is >= 2 s here
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 1; }));
-  std::future<RenderOutcome> light = start(pool, small(6), in(120s));
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 2; }));
-  const RenderOutcome overrun = heavy.get();
+  HeldTwo held = hold_two(pool, in(500ms), small(6), in(120s));  // the heavy render alone is >= 2 s here
+  const RenderOutcome overrun = held.heavy.get();
   EXPECT_EQ(overrun.status, Status::deadline_exceeded);
   EXPECT_NE(overrun.error.find("overran"), std::string::npos) << overrun.error;
-  const RenderOutcome behind = light.get();
+  const RenderOutcome behind = held.light.get();
   ASSERT_EQ(behind.status, Status::ok) << behind.error;
   EXPECT_EQ(behind.image, expected) << "its own image, from the replacement worker";
   EXPECT_EQ(pool.restarts(), 1u);
@@ -167,14 +176,11 @@ TEST(WorkerPipeline, ADeadlinePassingBehindAnotherRenderIsAnsweredAndTheWorkerSt
   WorkerPool pool(pool_options(1, 2));
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   const pid_t pid = pool.workers()[0].pid;
-  std::future<RenderOutcome> heavy = start(pool, kHeavy, in(120s));
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 1; }));
-  std::future<RenderOutcome> light = start(pool, small(7), in(800ms));
-  ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 2; }));
-  const RenderOutcome late = light.get();
+  HeldTwo held = hold_two(pool, in(120s), small(7), in(800ms));
+  const RenderOutcome late = held.light.get();
   EXPECT_EQ(late.status, Status::deadline_exceeded);
   EXPECT_NE(late.error.find("the request before it"), std::string::npos) << late.error;
-  const RenderOutcome big = heavy.get();
+  const RenderOutcome big = held.heavy.get();
   EXPECT_EQ(big.status, Status::ok) << big.error;
   EXPECT_EQ(test::png_size(text(big.image)), std::make_pair(2048u, 2048u));
   ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 0; }));
