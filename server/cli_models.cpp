@@ -16,11 +16,6 @@ constexpr const char* kModelsUsage =
     "store (default: $XDG_CACHE_HOME/glint/models, else ~/.cache/glint/models, else\n"
     "/tmp/glint-models) and prints its id, the one POST /v1/models gives for the same bytes.\n";
 
-std::optional<ModelFormat> format_of_path(const std::string& path) {
-  const std::size_t dot = path.rfind('.');
-  return dot == std::string::npos ? std::nullopt : format_from_name(path.substr(dot));
-}
-
 }  // namespace
 
 std::optional<std::pair<std::string, ModelImport>> import_file(const std::string& path) {
@@ -48,19 +43,18 @@ CliModels::CliModels(std::string store_directory) {
 bool CliModels::add(const std::string& name, const std::string& path) {
   auto file = import_file(path);
   if (!file) return false;
-  ModelInfo info = describe_model(name, file->first, file->second.format, *file->second.mesh);
-  named_[name] = {std::move(info), std::move(*file->second.mesh)};
+  named_.add(name, file->first, std::move(file->second));
   return true;
 }
 
 std::optional<ModelInfo> CliModels::find(const std::string& id) const {
-  if (auto it = named_.find(id); it != named_.end()) return it->second.first;
+  if (std::optional<ModelInfo> named = named_.find(id)) return named;
   return store_ ? store_->find(id) : std::nullopt;
 }
 
 Scene CliModels::drawable(const Scene& scene) const {
   return with_model_meshes(scene, [&](const std::string& id) -> std::optional<ModelMesh> {
-    if (auto it = named_.find(id); it != named_.end()) return it->second.second;
+    if (std::optional<ModelMesh> named = named_.mesh(id)) return named;
     return store_ ? store_->load_mesh(id) : std::nullopt;
   });
 }

@@ -4,7 +4,6 @@
 // imports only in its workers, server/worker_main.cpp).
 #pragma once
 
-#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,6 +11,7 @@
 #include "api/model_catalog.h"
 #include "api/scene.h"
 #include "renderer/model_store.h"
+#include "renderer/named_models.h"
 
 namespace glint {
 
@@ -26,7 +26,7 @@ class CliModels : public ModelCatalog {
   Scene drawable(const Scene& scene) const;  // with_model_meshes over the names, then the store
 
  private:
-  std::map<std::string, std::pair<ModelInfo, ModelMesh>> named_;
+  NamedModels named_;
   std::unique_ptr<ModelStore> store_;
 };
 

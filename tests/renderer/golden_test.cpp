@@ -28,7 +28,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <set>
 #include <sstream>
 
@@ -36,6 +35,7 @@
 #include "api/presets.h"
 #include "renderer/image_io.h"
 #include "renderer/model_store.h"
+#include "renderer/named_models.h"
 #include "renderer/renderer.h"
 #include "tests/renderer/model_test_files.h"
 #include "tests/renderer/shared_renderer.h"
@@ -168,29 +168,14 @@ INSTANTIATE_TEST_SUITE_P(Cases, GoldenCase, ::testing::ValuesIn(case_names()), t
 // (installed by ./setup.sh test, never committed), imported here as the CLI's
 // --model NAME=FILE does. Without the package they fail, saying so: a golden
 // that is not compared is not passed.
-class CaseModels : public ModelCatalog {
- public:
-  std::optional<ModelInfo> find(const std::string& id) const override {
-    const auto found = named_.find(id);
-    return found != named_.end() ? std::optional<ModelInfo>(found->second.first) : std::nullopt;
-  }
-  std::optional<ModelMesh> mesh(const std::string& id) const {
-    const auto found = named_.find(id);
-    return found != named_.end() ? std::optional<ModelMesh>(found->second.second) : std::nullopt;
-  }
-  // Imports the file (relative to the package's models folder) as `name`.
-  void add(const std::string& name, const std::string& relative) {
-    const std::string bytes = test::model_file(relative);
-    ASSERT_FALSE(bytes.empty()) << test::kAssimpModels << "/" << relative << " is missing or empty";
-    const std::size_t dot = relative.rfind('.');
-    ModelImport imported = import_model(bytes, format_from_name(relative.substr(dot)), {});
-    ASSERT_TRUE(imported.mesh) << relative << ": " << imported.code << ": " << imported.message;
-    named_[name] = {describe_model(name, bytes, imported.format, *imported.mesh), std::move(*imported.mesh)};
-  }
-
- private:
-  std::map<std::string, std::pair<ModelInfo, ModelMesh>> named_;
-};
+// Imports the file (relative to the package's models folder) as `name`.
+void add_case_model(NamedModels& models, const std::string& name, const std::string& relative) {
+  const std::string bytes = test::model_file(relative);
+  ASSERT_FALSE(bytes.empty()) << test::kAssimpModels << "/" << relative << " is missing or empty";
+  ModelImport imported = import_model(bytes, format_of_path(relative), {});
+  ASSERT_TRUE(imported.mesh) << relative << ": " << imported.code << ": " << imported.message;
+  models.add(name, bytes, std::move(imported));
+}
 
 class GoldenModel : public ::testing::TestWithParam<std::string> {};
 
@@ -201,10 +186,10 @@ TEST_P(GoldenModel, MatchesExpectedImage) {
   const fs::path dir = kGoldenDir / "models" / GetParam();
   std::ifstream scene_in(dir / "scene.json"), models_in(dir / "models.json");
   ASSERT_TRUE(scene_in && models_in) << dir << " needs scene.json and models.json";
-  CaseModels models;
+  NamedModels models;
   const nlohmann::json files = nlohmann::json::parse(models_in);
   for (const auto& [name, file] : files.items()) {
-    models.add(name, file.get<std::string>());
+    add_case_model(models, name, file.get<std::string>());
     if (HasFatalFailure()) return;
   }
   check_golden(nlohmann::json::parse(scene_in), dir / "expected.png", "model-" + GetParam(), &models,
