@@ -177,9 +177,7 @@ class CompareRoute {
 
     Clock::time_point deadline = context.start + std::chrono::milliseconds(service_.options.deadline_ms);
     auto obtain = [this, deadline](const Scene& scene) {
-      std::string canonical = canonical_text(scene);
-      std::string etag = image_etag(canonical, service_.renderer_identity());
-      return obtain_image(service_, etag, std::move(canonical), scene, deadline);
+      return obtain_image(service_, image_etag(canonical_text(scene), service_.renderer_identity()), scene, deadline);
     };
     // Two jobs at once: b on a helper thread (it may be the slow reference render).
     std::future<SceneImage> b_job = std::async(std::launch::async, obtain, std::cref(*request.b));

@@ -123,9 +123,7 @@ class ExplainRoute {
     // The GL image first, through the pool (its deadline, its queue), then the explanation here.
     const Scene gl = gl_scene_for_explain(scene);
     const Clock::time_point deadline = context.start + std::chrono::milliseconds(service_.options.deadline_ms);
-    std::string canonical = canonical_text(gl);
-    const std::string etag = image_etag(canonical, service_.renderer_identity());
-    SceneImage image = obtain_image(service_, etag, std::move(canonical), gl, deadline);
+    SceneImage image = obtain_image(service_, image_etag(canonical_text(gl), service_.renderer_identity()), gl, deadline);
     record_timings(service_, context, image);
     context.cache = image.source == ImageSourceKind::cache ? "hit" : "miss";
     if (!image.image) return send_problem(res, problem_for_outcome(image.outcome, service_.options.deadline_ms));

@@ -96,8 +96,7 @@ std::string framebuffer_refusal(const Scene& scene, std::int64_t budget) {
          "or use format png rather than png16 or exr";
 }
 
-SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, const Scene& scene,
-                        Clock::time_point deadline) {
+SceneImage obtain_image(Service& service, const std::string& etag, const Scene& scene, Clock::time_point deadline) {
   SceneImage result;
   if (std::string refusal = framebuffer_refusal(scene, service.options.max_framebuffer_bytes); !refusal.empty()) {
     result.outcome.status = RenderOutcome::Status::too_large;
@@ -111,8 +110,6 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
     return result;
   }
   const ImageFormat format = scene.format;
-  const RenderClass render_class =
-      scene.renderer == RendererKind::reference ? RenderClass::reference : RenderClass::gl;
   const auto cached = [&](bool counted) {
     result.image = service.cache.find(etag, counted);
     if (result.image) result.source = ImageSourceKind::cache;
@@ -144,7 +141,7 @@ SceneImage obtain_image(Service& service, const std::string& etag, std::string c
     return result;
   }
   try {
-    RenderOutcome outcome = service.pool->render(std::move(canonical), deadline, render_class);
+    RenderOutcome outcome = service.pool->render(scene, deadline);
     if (outcome.status == RenderOutcome::Status::ok) {
       auto image = std::make_shared<CachedImage>();
       image->bytes = std::move(outcome.image);

@@ -63,13 +63,12 @@ std::string reference_cost_refusal(const Scene& scene, double budget);
 // when it fits.
 std::string framebuffer_refusal(const Scene& scene, std::int64_t budget);
 
-// The image of a validated scene whose canonical text and ETag are given:
+// The image of a validated scene whose ETag is given:
 // from the cache, from a render of the same ETag already in flight, or
 // rendered by a worker (and then cached). A reference render over the cost
 // budget is refused first (outcome too_costly), whether cached or not, so the
 // same request always gets the same answer. Never throws.
-SceneImage obtain_image(Service& service, const std::string& etag, std::string canonical, const Scene& scene,
-                        Clock::time_point deadline);
+SceneImage obtain_image(Service& service, const std::string& etag, const Scene& scene, Clock::time_point deadline);
 
 // The problem+json for a render that failed (503 queue full, deadline or
 // shutdown; 500 worker crash or render failure; 422 too costly).

@@ -19,11 +19,15 @@
 #include <vector>
 
 #include "api/limits.h"
+#include "api/scene.h"
 #include "renderer/renderer.h"
 
 namespace glint::protocol {
 
-enum class MessageType : std::uint8_t { hello = 1, render_request = 2, render_response = 3, import_request = 4 };
+enum class MessageType : std::uint8_t {
+  hello = 1, render_request = 2, render_response = 3, import_request = 4,
+  scene = 5  // not a frame of its own: the scene inside a RenderRequest
+};
 
 // Sent once by a worker when its Renderer is up (or has failed to come up).
 struct Hello {
@@ -36,7 +40,9 @@ struct Hello {
 
 struct RenderRequest {
   std::uint64_t id = 0;
-  std::string scene_text;  // canonical_text() of a validated scene (pngCompression resolved)
+  // encode_scene() of a validated scene (pngCompression resolved): the
+  // worker reads the HTTP process's Scene as it is, with no JSON to parse.
+  std::string scene;
   std::int64_t deadline_unix_ms = 0;  // the worker skips work already too late
 };
 
@@ -80,6 +86,10 @@ std::string encode(const Hello& message);
 std::string encode(const RenderRequest& message);
 std::string encode(const RenderResponse& message);
 std::string encode(const ImportRequest& message);
+// The scene model in binary: decode_scene(encode_scene(s)) == s, for every
+// member (a tripwire in protocol.cpp stops the build when one is added).
+std::string encode_scene(const Scene& scene);
+Scene decode_scene(std::string_view encoded);
 // Each throws glint::Error on a truncated or malformed payload.
 Hello decode_hello(std::string_view payload);
 RenderRequest decode_render_request(std::string_view payload);

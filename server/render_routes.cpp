@@ -85,8 +85,7 @@ class RenderRoute {
     if (!parsed.ok()) return send_problem(res, problem_for_scene(parsed.problems));
 
     const Scene& scene = *parsed.scene;
-    std::string canonical = canonical_text(scene);
-    std::string etag = image_etag(canonical, service_.renderer_identity());
+    const std::string etag = image_etag(canonical_text(scene), service_.renderer_identity());
     if (req.has_header("If-None-Match") && if_none_match_matches(req.get_header_value("If-None-Match"), etag)) {
       res.status = 304;
       res.set_header("ETag", etag);
@@ -94,7 +93,7 @@ class RenderRoute {
       return;
     }
     Clock::time_point deadline = context.start + std::chrono::milliseconds(service_.options.deadline_ms);
-    SceneImage result = obtain_image(service_, etag, std::move(canonical), scene, deadline);
+    SceneImage result = obtain_image(service_, etag, scene, deadline);
     context.cache = cache_label(result.source);
     record_timings(service_, context, result);
     if (!result.image) return send_problem(res, problem_for_outcome(result.outcome, service_.options.deadline_ms));

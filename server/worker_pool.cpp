@@ -95,7 +95,7 @@ RenderOutcome failure(RenderOutcome::Status status, std::string error) {
 }  // namespace
 
 struct WorkerPool::Job {
-  std::string scene_text;
+  std::string scene;  // protocol::encode_scene()
   std::optional<protocol::ImportRequest> import;  // set: an import, not a render
   RenderClass render_class = RenderClass::gl;
   Clock::time_point enqueued, deadline;
@@ -132,8 +132,8 @@ namespace {
 
 // A job that may share its worker with another GL render.
 bool shareable(const std::optional<protocol::ImportRequest>& import, RenderClass render_class,
-               const std::string& scene_text) {
-  return !import && render_class == RenderClass::gl && scene_text.size() <= kMaxSharedSceneBytes;
+               const std::string& scene) {
+  return !import && render_class == RenderClass::gl && scene.size() <= kMaxSharedSceneBytes;
 }
 
 }  // namespace
@@ -163,10 +163,14 @@ void WorkerPool::wake_slots() {
   }
 }
 
-RenderOutcome WorkerPool::render(std::string scene_text, Clock::time_point deadline, RenderClass render_class) {
+RenderOutcome WorkerPool::render(const Scene& scene, Clock::time_point deadline) {
   auto job = std::make_shared<Job>();
-  job->scene_text = std::move(scene_text);
-  job->render_class = render_class;
+  try {
+    job->scene = protocol::encode_scene(scene);
+  } catch (const std::exception& error) {  // a mesh array over the field limit
+    return failure(RenderOutcome::Status::render_failed, error.what());
+  }
+  job->render_class = scene.renderer == RendererKind::reference ? RenderClass::reference : RenderClass::gl;
   job->enqueued = Clock::now();
   job->deadline = deadline;
   return submit(job);
@@ -355,7 +359,7 @@ std::shared_ptr<WorkerPool::Job> WorkerPool::take_job(Slot& slot) {
     if (queue_.size() <= static_cast<std::size_t>(idle)) return nullptr;
   }
   auto eligible = std::find_if(queue_.begin(), queue_.end(), [&](const std::shared_ptr<Job>& job) {
-    if (slot.holding > 0 && !shareable(job->import, job->render_class, job->scene_text)) return false;
+    if (slot.holding > 0 && !shareable(job->import, job->render_class, job->scene)) return false;
     return job->render_class != RenderClass::reference || reference_in_flight_ < max_reference_;
   });
   if (eligible == queue_.end()) return nullptr;
@@ -413,7 +417,7 @@ bool WorkerPool::send_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   if (now >= job.deadline)
     return refuse(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
 
-  protocol::RenderRequest request{held.id, job.scene_text, to_unix_ms(job.deadline)};
+  protocol::RenderRequest request{held.id, job.scene, to_unix_ms(job.deadline)};
   std::string request_frame;
   try {
     if (job.import) {

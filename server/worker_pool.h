@@ -73,10 +73,9 @@ class WorkerPool {
   WorkerPool(const WorkerPool&) = delete;
   WorkerPool& operator=(const WorkerPool&) = delete;
 
-  // Blocks until the scene is rendered or has failed; never throws.
-  // scene_text: canonical_text() of a validated scene.
-  RenderOutcome render(std::string scene_text, Clock::time_point deadline,
-                       RenderClass render_class = RenderClass::gl);
+  // Blocks until the scene (validated) is rendered or has failed; never
+  // throws. A reference scene is a RenderClass::reference render.
+  RenderOutcome render(const Scene& scene, Clock::time_point deadline);
 
   // A model file imported and stored by a worker (protocol::ImportRequest):
   // ok with the worker's JSON answer in `image`, or the pool's failure (a

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include "http_expect.h"
+#include "tests/api/api_test_helpers.h"
 #include "server/worker_pool.h"
 #include "server_process.h"
 
@@ -49,15 +50,14 @@ std::string text(const std::vector<std::uint8_t>& bytes) { return std::string(by
 
 // The small scene's image rendered alone: what it must be when pipelined.
 std::vector<std::uint8_t> alone(WorkerPool& pool, int variant) {
-  RenderOutcome outcome = pool.render(small(variant), in(60s));
+  RenderOutcome outcome = pool.render(test::parse_ok(small(variant)), in(60s));
   EXPECT_EQ(outcome.status, Status::ok) << outcome.error;
   return outcome.image;
 }
 
-std::future<RenderOutcome> start(WorkerPool& pool, std::string scene, Clock::time_point deadline,
-                                 RenderClass render_class = RenderClass::gl) {
-  return std::async(std::launch::async, [&pool, scene = std::move(scene), deadline, render_class] {
-    return pool.render(scene, deadline, render_class);
+std::future<RenderOutcome> start(WorkerPool& pool, const std::string& json, Clock::time_point deadline) {
+  return std::async(std::launch::async, [&pool, scene = test::parse_ok(json), deadline] {
+    return pool.render(scene, deadline);
   });
 }
 
@@ -101,7 +101,7 @@ TEST(WorkerPipeline, AnIdleWorkerIsServedBeforeABusyOneTakesASecond) {
   std::future<RenderOutcome> heavy = start(pool, kHeavy, in(120s));
   ASSERT_TRUE(test::eventually([&] { return pool.in_flight() == 1; }));
   const std::vector<WorkerStatus> before = pool.workers();
-  const RenderOutcome light = pool.render(small(3), in(60s));
+  const RenderOutcome light = pool.render(test::parse_ok(small(3)), in(60s));
   ASSERT_EQ(light.status, Status::ok) << light.error;
   const std::vector<WorkerStatus> after = pool.workers();
   ASSERT_EQ(after.size(), 2u);
@@ -119,7 +119,7 @@ TEST(WorkerPipeline, AReferenceRenderTakesItsWorkerAlone) {
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   const std::string reference =
       R"({"width": 1024, "height": 1024, "renderer": "reference", "objects": [{"shape": "torus"}]})";
-  std::future<RenderOutcome> slow = start(pool, reference, in(3s), RenderClass::reference);
+  std::future<RenderOutcome> slow = start(pool, reference, in(3s));
   ASSERT_TRUE(test::eventually([&] { return pool.reference_in_flight() == 1; }));
   std::future<RenderOutcome> light = start(pool, small(4), in(60s));
   ASSERT_TRUE(test::eventually([&] { return pool.queue_depth() == 1; }));
@@ -186,7 +186,7 @@ TEST(WorkerPipeline, ADeadlinePassingBehindAnotherRenderIsAnsweredAndTheWorkerSt
   ASSERT_TRUE(test::eventually([&] { return held_by_first_worker(pool) == 0; }));
   EXPECT_EQ(pool.restarts(), 0u);
   EXPECT_EQ(pool.workers()[0].pid, pid) << "the same worker, not a replacement";
-  EXPECT_EQ(pool.render(small(8), in(60s)).status, Status::ok);
+  EXPECT_EQ(pool.render(test::parse_ok(small(8)), in(60s)).status, Status::ok);
 }
 
 }  // namespace

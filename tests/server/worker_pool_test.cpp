@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include "http_expect.h"
+#include "tests/api/api_test_helpers.h"
 #include "server_process.h"
 
 namespace glint {
@@ -22,12 +23,12 @@ namespace {
 using namespace std::chrono_literals;
 using Status = RenderOutcome::Status;
 
-const std::string kSmallGl = R"({"width": 16, "height": 16, "objects": [{"shape": "cube"}]})";
+const Scene kSmallGl = test::parse_ok(R"({"width": 16, "height": 16, "objects": [{"shape": "cube"}]})");
 
-std::string reference_torus(int size, double background) {
-  return R"({"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) +
-         R"(, "renderer": "reference", "background": )" + std::to_string(background) +
-         R"(, "objects": [{"shape": "torus"}]})";
+Scene reference_torus(int size, double background) {
+  return test::parse_ok(R"({"width": )" + std::to_string(size) + R"(, "height": )" + std::to_string(size) +
+                        R"(, "renderer": "reference", "background": )" + std::to_string(background) +
+                        R"(, "objects": [{"shape": "torus"}]})");
 }
 
 WorkerPoolOptions pool_options(int workers) {
@@ -45,7 +46,9 @@ TEST(WorkerPool, ARequestFrameOverTheLimitFailsOnlyItsRequest) {
   options.max_frame_bytes = 4096;
   WorkerPool pool(options);
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
-  const RenderOutcome refused = pool.render(std::string(8192, ' ') + kSmallGl, in(30s));
+  Scene large = kSmallGl;  // its encoded scene over the limit
+  large.objects.assign(64, kSmallGl.objects.front());
+  const RenderOutcome refused = pool.render(large, in(30s));
   EXPECT_EQ(refused.status, Status::render_failed);
   EXPECT_NE(refused.error.find("over the worker frame limit of 4096"), std::string::npos) << refused.error;
   EXPECT_EQ(pool.restarts(), 0u) << "nothing was sent: the worker keeps serving";
@@ -60,8 +63,8 @@ TEST(WorkerPool, ReferenceRendersTakeAtMostHalfTheWorkersAndGlOnesPassThem) {
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   std::mutex order_mutex;
   std::vector<std::string> finished;  // in order
-  auto render = [&](std::string name, std::string scene, RenderClass render_class) {
-    RenderOutcome outcome = pool.render(std::move(scene), in(120s), render_class);
+  auto render = [&](std::string name, const Scene& scene) {
+    RenderOutcome outcome = pool.render(scene, in(120s));
     std::lock_guard lock(order_mutex);
     finished.push_back(name);
     return outcome;
@@ -69,12 +72,12 @@ TEST(WorkerPool, ReferenceRendersTakeAtMostHalfTheWorkersAndGlOnesPassThem) {
   std::vector<std::future<RenderOutcome>> references;
   for (int i = 0; i < 3; ++i)
     references.push_back(std::async(std::launch::async, render, "reference" + std::to_string(i),
-                                    reference_torus(160, 0.1 * i), RenderClass::reference));
+                                    reference_torus(160, 0.1 * i)));
   // Two reference renders wait in the queue, one worker renders the third...
   ASSERT_TRUE(test::eventually([&] { return pool.reference_in_flight() == 1 && pool.queue_depth() == 2; }));
   EXPECT_EQ(pool.in_flight(), 1) << "the other worker stays free for GL renders";
   // ... and a GL render queued behind them is served by the free worker.
-  const RenderOutcome light = render("gl", kSmallGl, RenderClass::gl);
+  const RenderOutcome light = render("gl", kSmallGl);
   EXPECT_EQ(light.status, Status::ok) << light.error;
   for (auto& reference : references) {
     const RenderOutcome outcome = reference.get();
@@ -90,7 +93,7 @@ TEST(WorkerPool, AReferenceRenderStoppedAtItsDeadlineKeepsItsWorker) {
   WorkerPool pool(pool_options(1));
   ASSERT_TRUE(test::eventually([&] { return pool.ready(); }));
   const std::vector<WorkerStatus> before = pool.workers();
-  const RenderOutcome stopped = pool.render(reference_torus(1024, 0.25), in(300ms), RenderClass::reference);
+  const RenderOutcome stopped = pool.render(reference_torus(1024, 0.25), in(300ms));
   EXPECT_EQ(stopped.status, Status::deadline_exceeded);
   EXPECT_NE(stopped.error.find("stopped at the request's deadline"), std::string::npos) << stopped.error;
   EXPECT_EQ(pool.restarts(), 0u);
