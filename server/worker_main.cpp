@@ -1,5 +1,6 @@
 #include "server/worker_main.h"
 
+#include <poll.h>
 #include <sys/prctl.h>
 #include <unistd.h>
 
@@ -11,13 +12,11 @@
 #include <cstdio>
 #include <exception>
 #include <functional>
-#include <limits>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
-#include "api/parse.h"
 #include "renderer/allocator.h"
 #include "renderer/clock.h"
 #include "renderer/error.h"
@@ -32,16 +31,6 @@ namespace glint {
 namespace {
 
 using protocol::unix_ms_now;
-
-// The HTTP process validated the scene against its (narrower) limits before
-// sending it; here it is only re-read, so only GL's own limits apply.
-Limits trusted_limits(const Renderer& renderer) {
-  Limits limits = renderer.gl_limits();
-  limits.max_pixels = std::int64_t{limits.max_width} * limits.max_height;
-  limits.max_triangles = kNoTriangleLimit;
-  limits.max_objects = std::numeric_limits<std::int64_t>::max();
-  return limits;
-}
 
 // The store's models as the renderer draws them: fit applied from the
 // store's bounds; the renderer reads a model's mesh only when its buffers are
@@ -60,8 +49,9 @@ struct Rendered {
   int png_compression = EncodeOptions::kDefaultPngCompression;
 };
 
-Rendered render_one(Renderer& renderer, const Limits& limits, const ModelStore* store,
-                    const protocol::RenderRequest& request) {
+// The HTTP process validated the scene (against its limits and models)
+// before it sent it: here it is decoded, not parsed again.
+Rendered render_one(Renderer& renderer, const ModelStore* store, const protocol::RenderRequest& request) {
   Rendered rendered;
   protocol::RenderResponse& response = rendered.response;
   response.id = request.id;
@@ -69,10 +59,12 @@ Rendered render_one(Renderer& renderer, const Limits& limits, const ModelStore* 
     response.status = protocol::RenderStatus::too_late;
     return rendered;
   }
-  ParseResult parsed = parse_scene_text(request.scene_text, limits);
-  if (!parsed.ok()) {
+  std::optional<Scene> scene;
+  try {
+    scene = protocol::decode_scene(request.scene);
+  } catch (const std::exception& error) {
     response.status = protocol::RenderStatus::invalid_scene;
-    response.error = to_string(parsed.problems.front());
+    response.error = error.what();
     return rendered;
   }
   // The deadline on this process's steady clock, for a cooperative stop.
@@ -81,9 +73,8 @@ Rendered render_one(Renderer& renderer, const Limits& limits, const ModelStore* 
     deadline = Clock::now() + std::chrono::milliseconds(request.deadline_unix_ms - unix_ms_now());
   try {
     RenderStats stats;
-    Image image = renderer.render(drawable(*parsed.scene, store), &stats, deadline);
-    rendered.image = std::move(image);
-    rendered.png_compression = parsed.scene->png_compression;
+    rendered.image = renderer.render(drawable(*scene, store), &stats, deadline);
+    rendered.png_compression = scene->png_compression;
     response.triangles = stats.triangles;
     response.render_ms = stats.timings.render_ms;
     response.readback_ms = stats.timings.readback_ms;
@@ -136,8 +127,18 @@ std::string encode_response(const protocol::RenderResponse& response) {
 // time: while the encode thread encodes and writes request N, the GL thread
 // renders N+1 and then waits here until N+1 is taken (depth 1). One queue
 // place and one thread taking from it: responses leave in request order.
+// When nothing is waiting, the encode thread has written all it took, and no
+// next request has arrived, the GL thread encodes and writes the result
+// itself (idle()): a lone request pays no hand-over between threads,
+// and its pixels are encoded where they are still in cache.
 class Handoff {
  public:
+  // True when the encode thread holds nothing and nothing waits: the caller
+  // may write a response itself, in order, until it calls put() again.
+  bool idle() {
+    std::lock_guard lock(mutex_);
+    return !waiting_ && !busy_ && !stopped_;
+  }
   // Waits while a result is already waiting; false once the encode thread
   // has stopped (the server is gone).
   bool put(Rendered rendered) {
@@ -149,13 +150,20 @@ class Handoff {
     return true;
   }
   // The next result; nullopt once closed and empty.
+  // The next result; nullopt once closed and empty. The encode thread holds
+  // it (idle() is false) until it calls written().
   std::optional<Rendered> take() {
     std::unique_lock lock(mutex_);
     changed_.wait(lock, [&] { return waiting_ || closed_; });
     std::optional<Rendered> taken = std::move(waiting_);
     waiting_.reset();
+    busy_ = taken.has_value();
     changed_.notify_all();
     return taken;
+  }
+  void written() {
+    std::lock_guard lock(mutex_);
+    busy_ = false;
   }
   void close() {  // no more results: take() drains and then returns nullopt
     std::lock_guard lock(mutex_);
@@ -172,22 +180,34 @@ class Handoff {
   std::mutex mutex_;
   std::condition_variable changed_;
   std::optional<Rendered> waiting_;
+  bool busy_ = false;  // the encode thread is encoding or writing what it took
   bool closed_ = false, stopped_ = false;
 };
 
 // The encode thread: encodes each result and writes its response frame.
 // Nothing may escape a std::thread: an unexpected failure here ends the
 // worker, which the server sees as a crash of the requests it held.
+bool encode_and_write_one(Rendered rendered) {
+  return protocol::write_frame(kWorkerFd, encode_response(encode_one(std::move(rendered))));
+}
+
 void encode_and_write(Handoff& handoff) {
   try {
     while (std::optional<Rendered> rendered = handoff.take()) {
-      if (!protocol::write_frame(kWorkerFd, encode_response(encode_one(std::move(*rendered))))) break;
+      if (!encode_and_write_one(std::move(*rendered))) break;
+      handoff.written();
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(getpid()), error.what());
     std::_Exit(1);
   }
   handoff.stop();
+}
+
+// Whether the next request (some of its bytes) has arrived.
+bool readable(int fd) {
+  pollfd ready{fd, POLLIN, 0};
+  return ::poll(&ready, 1, 0) > 0 && (ready.revents & (POLLIN | POLLHUP | POLLERR)) != 0;
 }
 
 // The value after `name` among the worker's arguments (`glint worker
@@ -250,8 +270,6 @@ int run_worker_command(int argc, char** argv) {
   const std::int64_t max_import_memory =
       import_memory != nullptr ? std::strtoll(import_memory, nullptr, 10) : kDefaultMaxImportMemory;
   if (store) renderer->set_model_loader([&store](const std::string& id) { return store->load_mesh(id); });
-  Limits limits = trusted_limits(*renderer);
-  limits.models = store.get();
   // This thread renders (it holds the GL context); another encodes and
   // writes. Imports are answered whole (by a child of this thread,
   // server/import_child.h) and queue behind the
@@ -266,8 +284,12 @@ int run_worker_command(int argc, char** argv) {
         rendered.response =
             import_in_child(store.get(), protocol::decode_import_request(frame->payload), max_import_memory);
       else
-        rendered = render_one(*renderer, limits, store.get(), protocol::decode_render_request(frame->payload));
-      if (!handoff.put(std::move(rendered))) break;
+        rendered = render_one(*renderer, store.get(), protocol::decode_render_request(frame->payload));
+      if (handoff.idle() && !readable(kWorkerFd)) {  // nothing to render meanwhile: no hand-over
+        if (!encode_and_write_one(std::move(rendered))) break;
+      } else if (!handoff.put(std::move(rendered))) {
+        break;
+      }
     }
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint worker %d: %s\n", static_cast<int>(hello.pid), error.what());
