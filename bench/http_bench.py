@@ -8,14 +8,15 @@ with --workers 1 and one with --workers 2 (image cache off, so every request
 renders), and for each scene and size, interleaved in one run:
   1. the in-process anchor: glint_bench's pipeline/<scene>/<size> (the same
      scene rendered, read back and encoded in one process, no HTTP), median;
-  2. latency: sequential POST /v1/render on one keep-alive connection to the
-     1-worker server, median and p90, and the medians of its Server-Timing
-     parts;
-  3. throughput: images/s with several concurrent keep-alive clients for a
-     fixed time, against each server;
-  4. the anchor again (the mean of 1 and 4 is the anchor), and the anchor's
-     images/s with two glint_bench processes at once (the same concurrency as
-     two workers).
+  2. latency: POST /v1/render on one keep-alive connection to the 1-worker
+     server, from wrk (a C client on epoll, bench/unique_posts.lua: every
+     request its own scene), median and p90; and from Python's http.client,
+     its median and the medians of the Server-Timing parts;
+  3. throughput: images/s with several concurrent keep-alive connections
+     (wrk, else Python threads) for a fixed time, against each server;
+  4. the anchor's images/s with two glint_bench processes at once (the
+     same concurrency as two workers).
+in --rounds rounds (medians kept), and the anchor once more at the end.
 With --pipeline 1,2 (the default) each worker count runs twice, with
 --worker-pipeline 1 (a worker renders, reads back and encodes one request at
 a time) and 2 (it renders request N+1 while it encodes N): four servers at
@@ -35,6 +36,7 @@ import functools
 import http.client
 import io
 import json
+import math
 import os
 import re
 import shutil
@@ -63,6 +65,18 @@ def scene_json(glint, name):
             return f.read()
     return subprocess.run([glint, "render", "--preset", name, "--print-scene"], capture_output=True, text=True,
                           timeout=30, check=True).stdout
+
+
+def scene_template(glint, name, size):
+    """The scene at this size with @RED@ for its background's red (for
+    bench/unique_posts.lua), and that red."""
+    scene = json.loads(scene_json(glint, name))
+    scene["width"] = scene["height"] = size
+    background = scene.get("background", [0, 0, 0, 1])
+    if not isinstance(background, list):
+        background = [background] * 3 + [1]
+    scene["background"] = ["@RED@"] + background[1:]
+    return json.dumps(scene).replace('"@RED@"', "@RED@"), background[0]
 
 
 def scene_body(glint, name, size):
@@ -133,6 +147,42 @@ def throughput(port, body, clients, seconds):
     return sum(counts) / elapsed, sum(errors)
 
 
+def wrk_posts(port, template, seconds, connections):
+    """wrk (one thread, `connections` keep-alive connections) posting unique
+    scenes for `seconds` (rounded up: wrk takes whole seconds): (requests/s,
+    median ms, p90 ms, errors); None
+    without wrk. A C client on epoll, so the client's own cost on these two
+    cores is a small part of what is measured."""
+    if shutil.which("wrk") is None:
+        return None
+    text, red = template
+    with _serial_lock:
+        start = next(_serial) * 1_000_000  # no two runs post the same scene
+    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"http_bench_{os.getpid()}.json")
+    with open(path, "w") as f:
+        f.write(text)
+    try:
+        output = subprocess.run(
+            ["wrk", "-t1", f"-c{connections}", f"-d{math.ceil(seconds)}s", "--latency", "--timeout", "60s",
+             "-s", os.path.join(SOURCE, "bench", "unique_posts.lua"), f"http://127.0.0.1:{port}/v1/render",
+             "--", path, repr(red), str(start)],
+            capture_output=True, text=True, timeout=seconds + 90, check=True).stdout
+    finally:
+        os.unlink(path)
+
+    def percentile(label):
+        value, unit = re.search(label + r"%\s+([\d.]+)(us|ms|s)", output).groups()
+        return float(value) * {"us": 1e-3, "ms": 1, "s": 1e3}[unit]
+
+    rate = float(re.search(r"Requests/sec:\s+([\d.]+)", output).group(1))
+    bad = re.search(r"Non-2xx or 3xx responses: (\d+)", output)
+    errors = int(bad.group(1)) if bad else 0
+    socket_errors = re.search(r"Socket errors: connect (\d+), read (\d+), write (\d+), timeout (\d+)", output)
+    if socket_errors:
+        errors += sum(int(g) for g in socket_errors.groups())
+    return rate, percentile("50"), percentile("90"), errors
+
+
 def wrk(url, seconds, connections):
     """wrk's requests/s and median latency (ms) for GET url, or None without wrk."""
     if shutil.which("wrk") is None:
@@ -167,20 +217,22 @@ def cache_hits(glint, seconds):
 
 def in_process(bench, scene, size, processes=1):
     """glint_bench's median render+readback+encode (ms) of pipeline/<scene>/<size>,
-    and the images/s of `processes` such runs at once."""
+    and the images/s (from the mean) of `processes` such runs at once."""
     # glint_bench keeps freed memory as a worker does (renderer/allocator.h),
     # so the baseline pays no page faults the worker avoids.
     command = [bench, f"--benchmark_filter=^pipeline/{scene}/{size}/", "--benchmark_format=json",
                "--benchmark_min_time=0.5"]
     runs = [subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
             for _ in range(processes)]
-    medians = []
+    medians, means = [], []
     for run in runs:
         output, _ = run.communicate(timeout=300)
         if run.returncode != 0:
             sys.exit(f"http_bench: {' '.join(command)} failed")
-        medians.append(json.loads(output)["benchmarks"][0]["total_ms"])
-    return medians[0], sum(1000 / ms for ms in medians)
+        result = json.loads(output)["benchmarks"][0]
+        medians.append(result["total_ms"])
+        means.append(result["real_time"])  # images/s from the mean, as a server's count over time is
+    return medians[0], sum(1000 / ms for ms in means)
 
 
 def main():
@@ -244,6 +296,11 @@ def measure(args):
     if args.cache_only:
         return
     bench = os.path.join(args.build, "bench", "glint_bench")
+    use_wrk = shutil.which("wrk") is not None
+    client = "wrk, 1 connection" if use_wrk else "Python http.client (wrk is not installed)"
+    print(f"End to end: {client}; throughput: {args.clients} keep-alive connections "
+          f"({'wrk' if use_wrk else 'Python threads'}); Server-Timing parts: Python http.client, "
+          f"{args.requests} sequential requests.")
 
     servers = {}  # (workers, pipeline) -> Server
     try:
@@ -258,20 +315,44 @@ def measure(args):
         for name in scenes:
             for size in sizes:
                 body = functools.partial(scene_body, glint, name, size)
-                before, anchor_rate1 = in_process(bench, name, size)
+                template = scene_template(glint, name, size)
                 latencies = {p: latency(servers[1, p].port, body, args.requests) for p in pipelines}
-                samples, errors = {key: [] for key in servers}, 0
-                for _ in range(args.rounds):  # interleaved, so that a noisy moment hits every server
+                anchors, anchor_rates1, anchor_rates2 = [], [], []
+                ends, samples, errors = {p: [] for p in pipelines}, {key: [] for key in servers}, 0
+                # In rounds, each the anchor, then every server, then the
+                # anchor at two processes: a noisy moment hits them all.
+                for _ in range(args.rounds):
+                    ms, rate = in_process(bench, name, size)
+                    anchors.append(ms)
+                    anchor_rates1.append(rate)
+                    for p in pipelines if use_wrk else []:  # end to end from a C client, one connection
+                        _, med, p90, failed = wrk_posts(servers[1, p].port, template, args.seconds, 1)
+                        ends[p].append((med, p90))
+                        errors += failed
                     for key, server in servers.items():
-                        rate, failed = throughput(server.port, body, args.clients, args.seconds)
+                        if use_wrk:
+                            rate, _, _, failed = wrk_posts(server.port, template, args.seconds, args.clients)
+                        else:
+                            rate, failed = throughput(server.port, body, args.clients, args.seconds)
                         samples[key].append(rate)
                         errors += failed
+                    anchor_rates2.append(in_process(bench, name, size, processes=2)[1])
+                anchors.append(in_process(bench, name, size)[0])  # and once after the last round
+                if errors:
+                    sys.exit(f"http_bench: {errors} requests failed for {name} {size}^2")
+                anchor = statistics.median(anchors)
+                anchor_rate1, anchor_rate2 = statistics.median(anchor_rates1), statistics.median(anchor_rates2)
                 rates = {key: statistics.median(values) for key, values in samples.items()}
-                after, anchor_rate2 = in_process(bench, name, size, processes=2)
-                anchor = (before + after) / 2
+                for p in pipelines:  # the wrk medians, else the Python client's
+                    if use_wrk:
+                        wall = statistics.median(med for med, _ in ends[p])
+                        p90 = statistics.median(p90 for _, p90 in ends[p])
+                    else:
+                        wall, p90 = latencies[p][0], latencies[p][1]
+                    latencies[p] = (wall, p90) + latencies[p]
                 rows.append((name, size, anchor, latencies, rates, anchor_rate1, anchor_rate2))
                 med = latencies[pipelines[-1]][0]
-                print(f"{name} {size}^2: anchor {before:.2f}/{after:.2f} ms, HTTP median {med:.2f} ms "
+                print(f"{name} {size}^2: anchor {'/'.join(f'{a:.2f}' for a in anchors)} ms, HTTP median {med:.2f} ms "
                       f"({med / anchor:.2f}x), images/s " +
                       ", ".join(f"{w}w p{p} {rate:.1f}" for (w, p), rate in rates.items()) + f" ({errors} errors)",
                       file=sys.stderr, flush=True)
@@ -279,11 +360,13 @@ def measure(args):
         for server in servers.values():
             server.stop()
 
-    print("\n| scene | size | pipeline | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |")
-    print("|---|---|---|---|---|---|---|")
+    print("\n| scene | size | pipeline | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |"
+          " Python client median ms |")
+    print("|---|---|---|---|---|---|---|---|")
     for name, size, anchor, latencies, *_ in rows:
-        for p, (med, p90, _) in latencies.items():
-            print(f"| {name} | {size}² | {p} | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} |")
+        for p, (med, p90, python_med, *_) in latencies.items():
+            print(f"| {name} | {size}² | {p} | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} | "
+                  f"{python_med:.2f} |")
 
     print("\n| scene | size | pipeline | images/s 1 worker | 2 workers | 2w / 1w | anchor 1 process |"
           " anchor 2 processes | 1w / anchor | 2w / anchor 2 |")
@@ -305,12 +388,12 @@ def measure(args):
     # Where a request's time goes (1 worker, medians of each Server-Timing
     # part; the rest of the server's total is the worker round trip: the job
     # and the PNG through the socketpair, and the wake-ups; the rest of the
-    # client's time is HTTP on loopback and this client).
+    # client's time is HTTP on loopback and this client, the Python one).
     print("\n| scene | size | pipeline | parse | queue | render + readback + encode | worker round trip |"
           " HTTP + client | client total |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, size, _, latencies, *_ in rows:
-        for p, (wall, _, t) in latencies.items():
+        for p, (_, _, wall, _, t) in latencies.items():
             work = t["render"] + t["readback"] + t["encode"]
             trip = t["total"] - t["parse"] - t["queue"] - work
             print(f"| {name} | {size}² | {p} | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "

@@ -9,6 +9,7 @@
 //                             conformance test's reference) on the same
 //                             triangles; ratio = glint_ms / legacy_ms
 //   pipeline/<scene>/<size>:  render, render+readback, render+readback+encode
+//   readback/<size>:          glReadPixels into memory vs into a pixel-pack buffer, mapped
 //
 // "render" is RenderTimings::render_ms: make current, clear, draw, glFinish.
 #include <benchmark/benchmark.h>
@@ -23,6 +24,7 @@
 #include "renderer/allocator.h"
 #include "renderer/clock.h"
 #include "renderer/egl_context.h"
+#include "renderer/gl.h"
 #include "renderer/image_io.h"
 #include "renderer/renderer.h"
 #include "tests/renderer/legacy_gl.h"
@@ -149,6 +151,83 @@ void register_pipeline(Renderers& r, const NamedScene& s, int size) {
       ->Unit(benchmark::kMillisecond);
 }
 
+// Readback two ways (issue 13): glReadPixels into client memory, as the
+// renderer reads (a fresh vector per image), against into a pixel-pack buffer
+// that is then mapped, where an encoder could read the pixels in place.
+// Each time the framebuffer is cleared to another colour first, so neither
+// side reads what the other just read. ratio = pbo_ms / direct_ms.
+class ReadbackTarget {
+ public:
+  explicit ReadbackTarget(int size) : size_(size) {
+    glCreateRenderbuffers(1, &colour_);
+    glNamedRenderbufferStorage(colour_, GL_RGBA8, size, size);
+    glCreateFramebuffers(1, &framebuffer_);
+    glNamedFramebufferRenderbuffer(framebuffer_, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glCreateBuffers(1, &pack_);
+    glNamedBufferStorage(pack_, bytes(), nullptr, GL_MAP_READ_BIT);
+    check_gl("ReadbackTarget");
+  }
+  ~ReadbackTarget() {
+    glDeleteBuffers(1, &pack_);
+    glDeleteFramebuffers(1, &framebuffer_);
+    glDeleteRenderbuffers(1, &colour_);
+  }
+  std::size_t bytes() const { return static_cast<std::size_t>(size_) * size_ * 4; }
+  void clear(float shade) {
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+    glViewport(0, 0, size_, size_);
+    glClearColor(shade, 1 - shade, 0.5f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    glFinish();
+  }
+  double direct() {
+    const auto start = Clock::now();
+    std::vector<std::uint8_t> pixels(bytes());
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size_, size_, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+    benchmark::DoNotOptimize(pixels.data());
+    const double ms = ms_since(start);
+    check_gl("direct readback");
+    return ms;
+  }
+  double pbo() {
+    const auto start = Clock::now();
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pack_);
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, size_, size_, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    const void* mapped = glMapNamedBufferRange(pack_, 0, static_cast<GLsizeiptr>(bytes()), GL_MAP_READ_BIT);
+    benchmark::DoNotOptimize(mapped);
+    const double ms = ms_since(start);  // the pixels readable in place: what the encoder would get
+    glUnmapNamedBuffer(pack_);
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    check_gl("pixel-pack readback");
+    return ms;
+  }
+
+ private:
+  int size_;
+  GLuint colour_ = 0, framebuffer_ = 0, pack_ = 0;
+};
+
+void register_readback(Renderers& r, int size) {
+  benchmark::RegisterBenchmark(("readback/" + std::to_string(size)).c_str(),
+                               [&r, size](benchmark::State& state) {
+                                 r.specialized->render(Scene{});  // its context current
+                                 ReadbackTarget target(size);
+                                 float shade = 0;
+                                 auto cleared = [&](auto read) {
+                                   return [&target, &shade, read] {
+                                     target.clear(shade = shade > 0.9f ? 0 : shade + 0.1f);
+                                     return (target.*read)();
+                                   };
+                                 };
+                                 interleave(state, cleared(&ReadbackTarget::direct), cleared(&ReadbackTarget::pbo),
+                                            "direct_ms", "pbo_ms", "ratio");
+                               })
+      ->UseManualTime()
+      ->Unit(benchmark::kMillisecond);
+}
+
 void register_all(Renderers& r) {
   for (ShadeModel shade : {ShadeModel::flat, ShadeModel::smooth, ShadeModel::phong})
     for (const NamedScene& s : canonical_scenes(shade)) register_uber(r, s, shade_name(shade));
@@ -163,6 +242,7 @@ void register_all(Renderers& r) {
                                          json_scene(GLINT_SOURCE_DIR "/bench/scenes/torus-8lights-phong.json")};
   for (NamedScene& s : preset_scenes())
     if (s.name == "preset/teddy-bear") http_scenes.push_back({"teddy-bear", s.scene});
+  for (int size : {512, 1024}) register_readback(r, size);
   for (int size : {256, 512, 1024})
     for (NamedScene s : http_scenes) {
       s.scene.width = s.scene.height = size;
