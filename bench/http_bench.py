@@ -17,6 +17,11 @@ renders), and for each scene and size, interleaved in one run:
   4. the anchor's images/s with two glint_bench processes at once (the
      same concurrency as two workers).
 in --rounds rounds (medians kept), and the anchor once more at the end.
+HTTP / anchor is the median over rounds of each round's HTTP median against
+the mean of the anchor runs either side of it; HTTP / its parts, of each
+round's HTTP median against the median of the worker's render + readback +
+encode of the same requests (their Server-Timing): the same work measured
+in the same moment, so machine noise cancels.
 With --pipeline 1,2 (the default) each worker count runs twice, with
 --worker-pipeline 1 (a worker renders, reads back and encodes one request at
 a time) and 2 (it renders request N+1 while it encodes N): four servers at
@@ -147,11 +152,12 @@ def throughput(port, body, clients, seconds):
     return sum(counts) / elapsed, sum(errors)
 
 
-def wrk_posts(port, template, seconds, connections):
+def wrk_posts(port, template, seconds, connections, parts=False):
     """wrk (one thread, `connections` keep-alive connections) posting unique
     scenes for `seconds` (rounded up: wrk takes whole seconds): (requests/s,
-    median ms, p90 ms, errors); None
-    without wrk. A C client on epoll, so the client's own cost on these two
+    median ms, p90 ms, errors, and with `parts` the median of the worker's
+    render + readback + encode of those same requests from their
+    Server-Timing, else None); None without wrk. A C client on epoll, so the client's own cost on these two
     cores is a small part of what is measured."""
     if shutil.which("wrk") is None:
         return None
@@ -165,7 +171,7 @@ def wrk_posts(port, template, seconds, connections):
         output = subprocess.run(
             ["wrk", "-t1", f"-c{connections}", f"-d{math.ceil(seconds)}s", "--latency", "--timeout", "60s",
              "-s", os.path.join(SOURCE, "bench", "unique_posts.lua"), f"http://127.0.0.1:{port}/v1/render",
-             "--", path, repr(red), str(start)],
+             "--", path, repr(red), str(start)] + (["parts"] if parts else []),
             capture_output=True, text=True, timeout=seconds + 90, check=True).stdout
     finally:
         os.unlink(path)
@@ -180,7 +186,8 @@ def wrk_posts(port, template, seconds, connections):
     socket_errors = re.search(r"Socket errors: connect (\d+), read (\d+), write (\d+), timeout (\d+)", output)
     if socket_errors:
         errors += sum(int(g) for g in socket_errors.groups())
-    return rate, percentile("50"), percentile("90"), errors
+    own = re.search(r"parts_median_ms ([\d.]+)", output)
+    return rate, percentile("50"), percentile("90"), errors, float(own.group(1)) if own else None
 
 
 def wrk(url, seconds, connections):
@@ -326,12 +333,12 @@ def measure(args):
                     anchors.append(ms)
                     anchor_rates1.append(rate)
                     for p in pipelines if use_wrk else []:  # end to end from a C client, one connection
-                        _, med, p90, failed = wrk_posts(servers[1, p].port, template, args.seconds, 1)
-                        ends[p].append((med, p90))
+                        _, med, p90, failed, parts = wrk_posts(servers[1, p].port, template, args.seconds, 1, True)
+                        ends[p].append((med, p90, parts))
                         errors += failed
                     for key, server in servers.items():
                         if use_wrk:
-                            rate, _, _, failed = wrk_posts(server.port, template, args.seconds, args.clients)
+                            rate, _, _, failed, _ = wrk_posts(server.port, template, args.seconds, args.clients)
                         else:
                             rate, failed = throughput(server.port, body, args.clients, args.seconds)
                         samples[key].append(rate)
@@ -345,37 +352,45 @@ def measure(args):
                 rates = {key: statistics.median(values) for key, values in samples.items()}
                 for p in pipelines:  # the wrk medians, else the Python client's
                     if use_wrk:
-                        wall = statistics.median(med for med, _ in ends[p])
-                        p90 = statistics.median(p90 for _, p90 in ends[p])
+                        wall = statistics.median(med for med, _, _ in ends[p])
+                        p90 = statistics.median(p90 for _, p90, _ in ends[p])
+                        # Each round's HTTP median against the anchor runs either side of it,
+                        # and against the worker's own parts of the same requests.
+                        ratio = statistics.median(med / ((anchors[r] + anchors[r + 1]) / 2)
+                                                  for r, (med, _, _) in enumerate(ends[p]))
+                        own = statistics.median(med / parts for med, _, parts in ends[p])
                     else:
                         wall, p90 = latencies[p][0], latencies[p][1]
-                    latencies[p] = (wall, p90) + latencies[p]
+                        ratio = wall / anchor
+                        t = latencies[p][2]
+                        own = latencies[p][0] / (t["render"] + t["readback"] + t["encode"])
+                    latencies[p] = (wall, p90, ratio, own) + latencies[p]
                 rows.append((name, size, anchor, latencies, rates, anchor_rate1, anchor_rate2))
-                med = latencies[pipelines[-1]][0]
+                med, _, ratio = latencies[pipelines[-1]][:3]
                 print(f"{name} {size}^2: anchor {'/'.join(f'{a:.2f}' for a in anchors)} ms, HTTP median {med:.2f} ms "
-                      f"({med / anchor:.2f}x), images/s " +
+                      f"({ratio:.2f}x), images/s " +
                       ", ".join(f"{w}w p{p} {rate:.1f}" for (w, p), rate in rates.items()) + f" ({errors} errors)",
                       file=sys.stderr, flush=True)
     finally:
         for server in servers.values():
             server.stop()
 
-    print("\n| scene | size | pipeline | in-process ms (anchor) | HTTP median ms | HTTP / anchor | HTTP p90 ms |"
-          " Python client median ms |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("\n| scene | size | pipeline | in-process ms (anchor) | HTTP median ms | HTTP / anchor |"
+          " HTTP / its parts | HTTP p90 ms | Python client median ms |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for name, size, anchor, latencies, *_ in rows:
-        for p, (med, p90, python_med, *_) in latencies.items():
-            print(f"| {name} | {size}² | {p} | {anchor:.2f} | {med:.2f} | {med / anchor:.2f} | {p90:.2f} | "
+        for p, (med, p90, ratio, own, python_med, *_) in latencies.items():
+            print(f"| {name} | {size}² | {p} | {anchor:.2f} | {med:.2f} | {ratio:.2f} | {own:.2f} | {p90:.2f} | "
                   f"{python_med:.2f} |")
 
     print("\n| scene | size | pipeline | images/s 1 worker | 2 workers | 2w / 1w | anchor 1 process |"
-          " anchor 2 processes | 1w / anchor | 2w / anchor 2 |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          " anchor 2 processes | anchor 2 / 1 | 1w / anchor | 2w / anchor 2 |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     for name, size, _, _, rates, a1, a2 in rows:
         for p in pipelines:
             rate1, rate2 = rates[1, p], rates[2, p]
             print(f"| {name} | {size}² | {p} | {rate1:.1f} | {rate2:.1f} | {rate2 / rate1:.2f} | {a1:.1f} | "
-                  f"{a2:.1f} | {rate1 / a1:.2f} | {rate2 / a2:.2f} |")
+                  f"{a2:.1f} | {a2 / a1:.2f} | {rate1 / a1:.2f} | {rate2 / a2:.2f} |")
     if len(pipelines) > 1:
         first, last = pipelines[0], pipelines[-1]
         print(f"\n| scene | size | 1 worker: pipeline {last} / {first} | 2 workers: pipeline {last} / {first} |"
@@ -393,7 +408,7 @@ def measure(args):
           " HTTP + client | client total |")
     print("|---|---|---|---|---|---|---|---|---|")
     for name, size, _, latencies, *_ in rows:
-        for p, (_, _, wall, _, t) in latencies.items():
+        for p, (_, _, _, _, wall, _, t) in latencies.items():
             work = t["render"] + t["readback"] + t["encode"]
             trip = t["total"] - t["parse"] - t["queue"] - work
             print(f"| {name} | {size}² | {p} | {t['parse']:.3f} | {t['queue']:.3f} | {work:.3f} | {trip:.3f} | "
