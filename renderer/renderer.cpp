@@ -154,11 +154,12 @@ void set_transform_uniforms(const UniformLocations& at, const glm::dmat4& projec
   glUniformMatrix3fv(at.normal_matrix, 1, GL_FALSE, &normal_matrix[0][0]);
 }
 
-// Reads the (resolved) colour buffer into the image's own vector and flips
-// it in place, top row first: one allocation per image, not two. A fresh
-// multi-MB vector is fresh pages from the kernel (glibc trims and re-maps
-// large blocks): measured at ~20 ms of page faults for a 1024x1024 readback
-// that takes 0.4 ms into resident memory (docs/PERFORMANCE.md).
+// Reads the (resolved) colour buffer into the image's own vector, top row
+// first as drawn (glClipControl's upper-left origin, set with the context):
+// one allocation per image and no flip. A fresh multi-MB vector is fresh
+// pages from the kernel (glibc trims and re-maps large blocks): measured at
+// ~20 ms of page faults for a 1024x1024 readback that takes 0.4 ms into
+// resident memory (docs/PERFORMANCE.md).
 template <typename T>
 std::vector<T> read_pixels(const Framebuffer& fb, GLenum type) {
   const int w = fb.spec.width, h = fb.spec.height;
@@ -167,11 +168,6 @@ std::vector<T> read_pixels(const Framebuffer& fb, GLenum type) {
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, type, pixels.data());
   check_gl("glReadPixels");
-  const std::size_t row = static_cast<std::size_t>(w) * 4;
-  for (int y = 0; y < h / 2; ++y) {
-    T* top = &pixels[static_cast<std::size_t>(y) * row];
-    std::swap_ranges(top, top + row, &pixels[static_cast<std::size_t>(h - 1 - y) * row]);
-  }
   return pixels;
 }
 
@@ -199,6 +195,13 @@ struct Renderer::Impl {
     glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &info.max_renderbuffer_size);
     glGetIntegerv(GL_MAX_VIEWPORT_DIMS, info.max_viewport_dims);
     check_gl("Renderer: querying limits");
+    // Window y runs down (GL 4.5 §13.7, ARB_clip_control): the image's top
+    // row is the framebuffer's first, so glReadPixels returns it top row
+    // first with no flip (a pass over the image: ~0.2 ms at 512², ~1 ms at
+    // 1024² here). Facing is defined so that it is unchanged: front faces
+    // and gl_FrontFacing are what they were.
+    glClipControl(GL_UPPER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
+    check_gl("Renderer: glClipControl");
   }
 
   void draw_objects(const Scene& scene, RenderStats& stats) {

@@ -66,7 +66,7 @@ struct Image {
 // Wall-clock milliseconds of each step, for Server-Timing and benchmarks.
 struct RenderTimings {
   double render_ms = 0;    // upload of new meshes, clear, draw, glFinish
-  double readback_ms = 0;  // resolve, glReadPixels, flip
+  double readback_ms = 0;  // resolve, glReadPixels
 };
 
 struct RenderStats {
