@@ -152,6 +152,7 @@ class ConnectionStream final : public httplib::Stream {
   bool is_writable() const override { return !failed_; }
 
   ssize_t read(char* ptr, size_t size) override {
+    if (!flush()) return -1;  // what was written goes out before waiting on the client
     if (at_ < connection_.in.size()) {
       std::size_t n = std::min(size, connection_.in.size() - at_);
       std::memcpy(ptr, connection_.in.data() + at_, n);
@@ -176,6 +177,9 @@ class ConnectionStream final : public httplib::Stream {
     }
   }
 
+  // Small writes (cpp-httplib's status line and headers) wait in `pending_`
+  // and leave with the next write or at flush(): a response goes out in one
+  // sendmsg(), one segment and one wake-up of the client, not two.
   ssize_t write(const char* ptr, size_t size) override {
     if (sink_) {
       sink_->append(ptr, size);
@@ -186,21 +190,20 @@ class ConnectionStream final : public httplib::Stream {
       write_deadline_ = Clock::now() + std::chrono::milliseconds(write_timeout_);
       writing_ = true;
     }
-    std::size_t done = 0;
-    while (done < size) {
-      ssize_t n = ::send(connection_.fd, ptr + done, size - done, MSG_NOSIGNAL | MSG_DONTWAIT);
-      if (n > 0) {
-        done += static_cast<std::size_t>(n);
-        continue;
-      }
-      if (n < 0 && errno == EINTR) continue;
-      if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return fail();
-      int left = ms_until(write_deadline_);
-      if (left <= 0) return fail();  // --write-timeout-ms: the client reads too slowly
-      pollfd wait{connection_.fd, POLLOUT, 0};
-      ::poll(&wait, 1, left);
+    if (pending_.size() + size <= kCoalesceBytes) {
+      pending_.append(ptr, size);
+      return static_cast<ssize_t>(size);
     }
+    if (!send_all(ptr, size)) return fail();
     return static_cast<ssize_t>(size);
+  }
+
+  // Sends what write() kept back; false (and failed) if the client is gone
+  // or reads too slowly.
+  bool flush() {
+    if (pending_.empty() || sink_) return !failed_;
+    if (failed_ || connection_.fd < 0 || !send_all(nullptr, 0)) return fail(), false;
+    return true;
   }
 
   void get_remote_ip_and_port(std::string& ip, int& port) const override {
@@ -221,6 +224,43 @@ class ConnectionStream final : public httplib::Stream {
   bool failed() const { return failed_; }
 
  private:
+  static constexpr std::size_t kCoalesceBytes = 16 << 10;
+
+  // `pending_` and then [data, data + size) in as few sendmsg() calls as the
+  // socket takes, within the write deadline; `pending_` is empty after.
+  bool send_all(const char* data, std::size_t size) {
+    iovec parts[2] = {{pending_.data(), pending_.size()}, {const_cast<char*>(data), size}};
+    msghdr message{};
+    message.msg_iov = parts;
+    message.msg_iovlen = 2;
+    while (message.msg_iovlen > 0) {
+      if (message.msg_iov->iov_len == 0) {
+        ++message.msg_iov, --message.msg_iovlen;
+        continue;
+      }
+      ssize_t n = ::sendmsg(connection_.fd, &message, MSG_NOSIGNAL | MSG_DONTWAIT);
+      if (n > 0) {
+        for (auto left = static_cast<std::size_t>(n); left > 0;) {
+          const std::size_t step = std::min(left, message.msg_iov->iov_len);
+          message.msg_iov->iov_base = static_cast<char*>(message.msg_iov->iov_base) + step;
+          message.msg_iov->iov_len -= step;
+          left -= step;
+          if (message.msg_iov->iov_len == 0) ++message.msg_iov, --message.msg_iovlen;
+        }
+        continue;
+      }
+      if (n < 0 && errno == EINTR) continue;
+      if (n < 0 && errno != EAGAIN && errno != EWOULDBLOCK) return false;
+      int left = ms_until(write_deadline_);
+      if (left <= 0) return false;  // --write-timeout-ms: the client reads too slowly
+      pollfd wait{connection_.fd, POLLOUT, 0};
+      ::poll(&wait, 1, left);
+    }
+    pending_.clear();
+    return true;
+  }
+
+  std::string pending_;
   ssize_t fail() {
     failed_ = true;
     return -1;
@@ -508,6 +548,7 @@ bool HttpServer::serve_one(Connection& connection, std::string* sink, bool closi
   } catch (const std::exception& error) {
     std::fprintf(stderr, "glint serve: connection error: %s\n", error.what());
   }
+  stream.flush();  // the response's last bytes (all of a small one)
   connection.in.erase(0, stream.consumed());
   return written && !connection_closed && !close_requested() && !closing && !stream.failed();
 }
