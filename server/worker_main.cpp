@@ -133,8 +133,8 @@ std::string encode_response(const protocol::RenderResponse& response) {
 // and its pixels are encoded where they are still in cache.
 class Handoff {
  public:
-  // True when the encode thread holds nothing and nothing waits: the caller
-  // may write a response itself, in order, until it calls put() again.
+  // True when the encode thread holds nothing and nothing waits: the GL
+  // thread may then write a response itself and stay in order.
   bool idle() {
     std::lock_guard lock(mutex_);
     return !waiting_ && !busy_ && !stopped_;
@@ -149,7 +149,6 @@ class Handoff {
     changed_.notify_all();
     return true;
   }
-  // The next result; nullopt once closed and empty.
   // The next result; nullopt once closed and empty. The encode thread holds
   // it (idle() is false) until it calls written().
   std::optional<Rendered> take() {
@@ -184,13 +183,15 @@ class Handoff {
   bool closed_ = false, stopped_ = false;
 };
 
-// The encode thread: encodes each result and writes its response frame.
-// Nothing may escape a std::thread: an unexpected failure here ends the
-// worker, which the server sees as a crash of the requests it held.
+// One result encoded and written as its response frame; false once the
+// server is gone.
 bool encode_and_write_one(Rendered rendered) {
   return protocol::write_frame(kWorkerFd, encode_response(encode_one(std::move(rendered))));
 }
 
+// The encode thread: encodes each result and writes its response frame.
+// Nothing may escape a std::thread: an unexpected failure here ends the
+// worker, which the server sees as a crash of the requests it held.
 void encode_and_write(Handoff& handoff) {
   try {
     while (std::optional<Rendered> rendered = handoff.take()) {
