@@ -50,7 +50,7 @@ class Writer {
   requires std::is_arithmetic_v<T> void field(const std::vector<T>& value) {
     count(value.size());
     if constexpr (std::endian::native == std::endian::little)
-      out_.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(T));
+      if (!value.empty()) out_.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(T));
     else
       for (T each : value) field(each);
   }
@@ -121,10 +121,12 @@ class Reader {
   requires std::is_arithmetic_v<T> void field(std::vector<T>& value) {
     const std::size_t size = count(sizeof(T));
     value.resize(size);
-    if constexpr (std::endian::native == std::endian::little)
-      std::memcpy(value.data(), take(size * sizeof(T)).data(), size * sizeof(T));
-    else
+    if constexpr (std::endian::native == std::endian::little) {
+      const std::string_view bytes = take(size * sizeof(T));
+      if (size > 0) std::memcpy(value.data(), bytes.data(), bytes.size());  // an empty vector's data() may be null
+    } else {
       for (T& each : value) field(each);
+    }
   }
   void field(std::uint32_t& value) { value = static_cast<std::uint32_t>(little_endian(4)); }
   void field(std::vector<std::string>& value) {
