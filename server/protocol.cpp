@@ -49,10 +49,11 @@ class Writer {
   template <class T>
   requires std::is_arithmetic_v<T> void field(const std::vector<T>& value) {
     count(value.size());
-    if constexpr (std::endian::native == std::endian::little)
+    if constexpr (std::endian::native == std::endian::little) {
       if (!value.empty()) out_.append(reinterpret_cast<const char*>(value.data()), value.size() * sizeof(T));
-    else
+    } else {
       for (T each : value) field(each);
+    }
   }
   void field(std::uint32_t value) { little_endian(value, 4); }
   void field(const std::vector<std::string>& value) {
