@@ -72,14 +72,20 @@ def scene_json(glint, name):
                           timeout=30, check=True).stdout
 
 
-def scene_template(glint, name, size):
-    """The scene at this size with @RED@ for its background's red (for
-    bench/unique_posts.lua), and that red."""
+def sized_scene(glint, name, size):
+    """The scene at this size, and its background as a 4-element list."""
     scene = json.loads(scene_json(glint, name))
     scene["width"] = scene["height"] = size
     background = scene.get("background", [0, 0, 0, 1])
     if not isinstance(background, list):
         background = [background] * 3 + [1]
+    return scene, background
+
+
+def scene_template(glint, name, size):
+    """The scene at this size with @RED@ for its background's red (for
+    bench/unique_posts.lua), and that red."""
+    scene, background = sized_scene(glint, name, size)
     scene["background"] = ["@RED@"] + background[1:]
     return json.dumps(scene).replace('"@RED@"', "@RED@"), background[0]
 
@@ -89,11 +95,7 @@ def scene_body(glint, name, size):
     below one 8-bit level (the same pixels): so neither the image cache nor
     single-flight (identical concurrent requests share one render) answers
     for the renderer."""
-    scene = json.loads(scene_json(glint, name))
-    scene["width"] = scene["height"] = size
-    background = scene.get("background", [0, 0, 0, 1])
-    if not isinstance(background, list):
-        background = [background] * 3 + [1]
+    scene, background = sized_scene(glint, name, size)
     with _serial_lock:
         n = next(_serial)
     scene["background"] = [background[0] + n * 1e-12] + background[1:]
@@ -152,29 +154,13 @@ def throughput(port, body, clients, seconds):
     return sum(counts) / elapsed, sum(errors)
 
 
-def wrk_posts(port, template, seconds, connections, parts=False):
-    """wrk (one thread, `connections` keep-alive connections) posting unique
-    scenes for `seconds` (rounded up: wrk takes whole seconds): (requests/s,
-    median ms, p90 ms, errors, and with `parts` the median of the worker's
-    render + readback + encode of those same requests from their
-    Server-Timing, else None); None without wrk. A C client on epoll, so the client's own cost on these two
-    cores is a small part of what is measured."""
-    if shutil.which("wrk") is None:
-        return None
-    text, red = template
-    with _serial_lock:
-        start = next(_serial) * 1_000_000  # no two runs post the same scene
-    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"http_bench_{os.getpid()}.json")
-    with open(path, "w") as f:
-        f.write(text)
-    try:
-        output = subprocess.run(
-            ["wrk", "-t1", f"-c{connections}", f"-d{math.ceil(seconds)}s", "--latency", "--timeout", "60s",
-             "-s", os.path.join(SOURCE, "bench", "unique_posts.lua"), f"http://127.0.0.1:{port}/v1/render",
-             "--", path, repr(red), str(start)] + (["parts"] if parts else []),
-            capture_output=True, text=True, timeout=seconds + 90, check=True).stdout
-    finally:
-        os.unlink(path)
+def run_wrk(arguments, seconds, connections):
+    """wrk, one thread and `connections` keep-alive connections, for
+    `seconds` rounded up (wrk takes whole seconds): (requests/s, median ms,
+    p90 ms, errors, its output)."""
+    output = subprocess.run(["wrk", "-t1", f"-c{connections}", f"-d{math.ceil(seconds)}s", "--latency",
+                             "--timeout", "60s"] + arguments,
+                            capture_output=True, text=True, timeout=seconds + 90, check=True).stdout
 
     def percentile(label):
         value, unit = re.search(label + r"%\s+([\d.]+)(us|ms|s)", output).groups()
@@ -186,22 +172,41 @@ def wrk_posts(port, template, seconds, connections, parts=False):
     socket_errors = re.search(r"Socket errors: connect (\d+), read (\d+), write (\d+), timeout (\d+)", output)
     if socket_errors:
         errors += sum(int(g) for g in socket_errors.groups())
+    return rate, percentile("50"), percentile("90"), errors, output
+
+
+def wrk_posts(port, template, seconds, connections, parts=False):
+    """wrk posting unique scenes (bench/unique_posts.lua): (requests/s,
+    median ms, p90 ms, errors, and with `parts` the median of the worker's
+    render + readback + encode of those same requests from their
+    Server-Timing, else None); None without wrk. A C client on epoll, so the
+    client's own cost on these two cores is a small part of what is measured."""
+    if shutil.which("wrk") is None:
+        return None
+    text, red = template
+    with _serial_lock:
+        start = next(_serial) * 1_000_000  # no two runs post the same scene
+    path = os.path.join(os.environ.get("TMPDIR", "/tmp"), f"http_bench_{os.getpid()}.json")
+    with open(path, "w") as f:
+        f.write(text)
+    try:
+        rate, median, p90, errors, output = run_wrk(
+            ["-s", os.path.join(SOURCE, "bench", "unique_posts.lua"), f"http://127.0.0.1:{port}/v1/render",
+             "--", path, repr(red), str(start)] + (["parts"] if parts else []), seconds, connections)
+    finally:
+        os.unlink(path)
     own = re.search(r"parts_median_ms ([\d.]+)", output)
-    return rate, percentile("50"), percentile("90"), errors, float(own.group(1)) if own else None
+    return rate, median, p90, errors, float(own.group(1)) if own else None
 
 
 def wrk(url, seconds, connections):
     """wrk's requests/s and median latency (ms) for GET url, or None without wrk."""
     if shutil.which("wrk") is None:
         return None
-    output = subprocess.run(["wrk", "-t1", f"-c{connections}", f"-d{seconds:g}s", "--latency", url],
-                            capture_output=True, text=True, timeout=seconds + 60, check=True).stdout
-    rate = float(re.search(r"Requests/sec:\s+([\d.]+)", output).group(1))
-    value, unit = re.search(r"50%\s+([\d.]+)(us|ms|s)", output).groups()
-    median_ms = float(value) * {"us": 1e-3, "ms": 1, "s": 1e3}[unit]
-    if re.search(r"Non-2xx or 3xx responses", output):
+    rate, median, _, errors, output = run_wrk([url], seconds, connections)
+    if errors:
         sys.exit(f"http_bench: wrk saw errors:\n{output}")
-    return rate, median_ms
+    return rate, median
 
 
 def cache_hits(glint, seconds):
