@@ -46,6 +46,17 @@ const std::vector<PresetInfo>& list_presets() {
   return presets;
 }
 
+const std::string* preset_scene_text(std::string_view name) {
+  static const std::vector<std::pair<std::string, std::string>> texts = [] {  // embedded: made once
+    std::vector<std::pair<std::string, std::string>> out;
+    for (const PresetInfo& preset : list_presets())
+      if (std::optional<nlohmann::json> scene = preset_scene(preset.name)) out.emplace_back(preset.name, scene->dump());
+    return out;
+  }();
+  const auto found = std::find_if(texts.begin(), texts.end(), [&](const auto& text) { return text.first == name; });
+  return found != texts.end() ? &found->second : nullptr;
+}
+
 std::optional<nlohmann::json> preset_scene(std::string_view name) {
   const std::optional<std::string_view> file = file_of(name);
   if (!file) return std::nullopt;

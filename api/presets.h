@@ -23,5 +23,8 @@ const std::vector<PresetInfo>& list_presets();
 
 // The preset's scene JSON (without title/description), or nullopt.
 std::optional<nlohmann::json> preset_scene(std::string_view name);
+// The same as compact JSON text, made once per preset (GET /v1/render?preset=
+// answers a cached image with no JSON of its own to build), or null.
+const std::string* preset_scene_text(std::string_view name);
 
 }  // namespace glint

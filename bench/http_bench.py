@@ -34,6 +34,7 @@ Python 3 standard library only; 127.0.0.1 only; every wait bounded.
 
   python3 bench/http_bench.py --build build-perf [--seconds 5] [--requests 40] [--cache-only]
       [--no-cache] [--rounds 1] [--pipeline 1,2] [--scenes sphere-64x32-1light,...] [--sizes 256,512,1024]
+      [--write-docs docs/PERFORMANCE.md [--docs-block NAME]]
 """
 import argparse
 import contextlib
@@ -262,13 +263,17 @@ def main():
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)), help="comma-separated (default 256,512,1024)")
     parser.add_argument("--write-docs", metavar="FILE",
                         help="also write the tables between FILE's GENERATED: http_bench markers (docs/PERFORMANCE.md)")
+    parser.add_argument("--docs-block", default="http_bench",
+                        help="the GENERATED markers' name that --write-docs fills (default http_bench)")
     args = parser.parse_args()
     if args.write_docs:
         printed = io.StringIO()
         with contextlib.redirect_stdout(Tee(sys.stdout, printed)):
             measure(args)
         tables = "\n".join(line for line in printed.getvalue().splitlines() if line.startswith("|") or not line)
-        write_generated(args.write_docs, "http_bench", "`python3 bench/http_bench.py " + " ".join(sys.argv[1:]) +
+        # An environment that changes what is measured (llvmpipe's threads) is part of the command.
+        env = "".join(f"{key}={os.environ[key]} " for key in ("LP_NUM_THREADS",) if key in os.environ)
+        write_generated(args.write_docs, args.docs_block, f"`{env}python3 bench/http_bench.py " + " ".join(sys.argv[1:]) +
                         "`\n" + re.sub(r"\n{3,}", "\n\n", tables))
     else:
         measure(args)

@@ -20,6 +20,7 @@
 
 #include "renderer/clock.h"
 #include "server/access_log.h"
+#include "server/iovec_advance.h"
 #include "server/request_context.h"
 #include "server/routes.h"
 
@@ -54,6 +55,7 @@ constexpr int kListenBacklog = 1024;  // capped by net.core.somaxconn
 constexpr auto kLinger = std::chrono::seconds(2);  // after a last response: reading what the client still sends
 constexpr int kMaxRefusing = 256;     // refusals being written past the cap at once; beyond, closed at once
 constexpr std::size_t kReadChunk = 64 << 10;
+constexpr std::chrono::nanoseconds kFollowUpWait = std::chrono::microseconds(200);  // see follow_up()
 
 // SO_REUSEADDR (a restart may bind over TIME_WAIT) but not SO_REUSEPORT,
 // cpp-httplib's default, with which a second server silently shares the
@@ -233,20 +235,11 @@ class ConnectionStream final : public httplib::Stream {
     msghdr message{};
     message.msg_iov = parts;
     message.msg_iovlen = 2;
+    advance_past_sent(message, 0);  // past an empty `pending_`
     while (message.msg_iovlen > 0) {
-      if (message.msg_iov->iov_len == 0) {
-        ++message.msg_iov, --message.msg_iovlen;
-        continue;
-      }
       ssize_t n = ::sendmsg(connection_.fd, &message, MSG_NOSIGNAL | MSG_DONTWAIT);
       if (n > 0) {
-        for (auto left = static_cast<std::size_t>(n); left > 0;) {
-          const std::size_t step = std::min(left, message.msg_iov->iov_len);
-          message.msg_iov->iov_base = static_cast<char*>(message.msg_iov->iov_base) + step;
-          message.msg_iov->iov_len -= step;
-          left -= step;
-          if (message.msg_iov->iov_len == 0) ++message.msg_iov, --message.msg_iovlen;
-        }
+        advance_past_sent(message, static_cast<std::size_t>(n));
         continue;
       }
       if (n < 0 && errno == EINTR) continue;
@@ -529,8 +522,40 @@ void HttpServer::http_thread() {
       work_.pop_front();
     }
     bool keep = serve_one(*connection, nullptr, stopping_);
+    while (keep && follow_up(*connection)) keep = serve_one(*connection, nullptr, stopping_);
     give_back(std::move(connection), keep);
   }
+}
+
+// A keep-alive client's next request usually follows its response within
+// tens of microseconds (a script, a benchmark, a page fetching in turn).
+// Handing the connection back to the reactor and out again costs two thread
+// wake-ups and two epoll_ctl calls, more than a cached image's whole
+// answer, so the thread waits a moment for it: if what arrives, with what is
+// buffered, is a complete head the reactor would pass and no body follows
+// (a GET, a HEAD), it is served here. Anything else (nothing in time, part
+// of a head, a body to read, a head to refuse, the end of the stream) goes
+// back to the reactor with the bytes read, as if it had read them itself.
+// The thread does not wait while another connection waits for a thread.
+bool HttpServer::follow_up(Connection& connection) {
+  if (stopping_) return false;
+  {
+    std::lock_guard lock(mutex_);
+    if (!work_.empty()) return false;
+  }
+  if (connection.in.find_first_not_of("\r\n") == std::string::npos) {
+    pollfd wait{connection.fd, POLLIN, 0};
+    const timespec timeout{0, static_cast<long>(kFollowUpWait.count())};
+    if (::ppoll(&wait, 1, &timeout, nullptr) <= 0) return false;
+  }
+  char buffer[kReadChunk];
+  ssize_t n = ::recv(connection.fd, buffer, sizeof buffer, MSG_DONTWAIT);
+  if (n > 0) connection.in.append(buffer, static_cast<std::size_t>(n));
+  else if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) return false;
+  HeadCheck check = check_head(connection.in, limits_);
+  if (check.result != HeadCheck::Result::ready || check.body_length != 0 || check.chunked) return false;
+  connection.in.replace(0, check.consumed, check.head);
+  return true;
 }
 
 bool HttpServer::serve_one(Connection& connection, std::string* sink, bool closing) {

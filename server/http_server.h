@@ -6,7 +6,8 @@
 // process_request() routes them (hooks: X-Request-Id, Server-Timing,
 // problem+json errors, nosniff, CORS) and writes the response under a total
 // write deadline; a keep-alive connection then goes back to the reactor, so
-// slow or idle clients hold no thread.
+// slow or idle clients hold no thread (the thread waits 200 us for a next
+// request without a body, and serves it itself if it comes whole).
 #pragma once
 
 #include <atomic>
@@ -74,6 +75,9 @@ class HttpServer {
   // Serves one request from the connection's buffered bytes (then its
   // socket); true if the connection may carry another.
   bool serve_one(Connection& connection, std::string* sink, bool closing);
+  // After a keep-alive response: true if the connection's next request came
+  // at once and is the thread's to serve (see http_server.cpp).
+  bool follow_up(Connection& connection);
 
   Service& service_;
   Router router_;

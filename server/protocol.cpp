@@ -13,6 +13,7 @@
 
 #include "api/schema.h"
 #include "renderer/error.h"
+#include "server/iovec_advance.h"
 
 namespace glint::protocol {
 namespace {
@@ -331,15 +332,7 @@ bool write_all(int fd, std::array<iovec, 2> parts) {
     ssize_t n = ::sendmsg(fd, &message, MSG_NOSIGNAL);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return false;
-    auto left = static_cast<std::size_t>(n);
-    while (message.msg_iovlen > 0 && left >= message.msg_iov->iov_len) {  // parts sent whole
-      left -= message.msg_iov->iov_len;
-      ++message.msg_iov, --message.msg_iovlen;
-    }
-    if (message.msg_iovlen > 0) {  // the rest of a part sent in part
-      message.msg_iov->iov_base = static_cast<char*>(message.msg_iov->iov_base) + left;
-      message.msg_iov->iov_len -= left;
-    }
+    advance_past_sent(message, static_cast<std::size_t>(n));
   }
   return true;
 }

@@ -51,7 +51,12 @@ class RenderRoute {
                          "optional &width=&height=); or POST the scene as application/json"));
       return;
     }
-    if (!req.has_param("width") && !req.has_param("height") && scene) return respond(req, res, req.get_param_value("scene"));
+    if (!req.has_param("width") && !req.has_param("height")) {
+      if (scene) return respond(req, res, req.get_param_value("scene"));
+      const std::string name = req.get_param_value("preset");
+      if (const std::string* text = preset_scene_text(name)) return respond(req, res, *text);
+      return send_problem(res, unknown_preset_problem(name));
+    }
     nlohmann::ordered_json document;
     if (preset) {
       const std::string name = req.get_param_value("preset");

@@ -417,7 +417,9 @@ bool WorkerPool::send_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
   if (now >= job.deadline)
     return refuse(RenderOutcome::Status::deadline_exceeded, "the request spent its deadline in the queue");
 
-  protocol::RenderRequest request{held.id, job.scene, to_unix_ms(job.deadline)};
+  // The scene's bytes are lent to the request for its one copy, into the
+  // frame, and go back to the job, which keeps them for a requeue.
+  protocol::RenderRequest request{held.id, std::move(job.scene), to_unix_ms(job.deadline)};
   std::string request_frame;
   try {
     if (job.import) {
@@ -425,6 +427,7 @@ bool WorkerPool::send_job(Slot& slot, const std::shared_ptr<Job>& shared_job) {
       job.import->deadline_unix_ms = request.deadline_unix_ms;
     }
     request_frame = job.import ? protocol::encode(*job.import) : protocol::encode(request);
+    job.scene = std::move(request.scene);
     if (request_frame.size() > options_.max_frame_bytes)
       throw Error("the render request is " + std::to_string(request_frame.size()) + " bytes, over the worker frame limit of " +
                   std::to_string(options_.max_frame_bytes));

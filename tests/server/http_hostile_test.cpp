@@ -236,6 +236,54 @@ TEST_F(HttpHostile, PipelinedRequestsAreAnsweredInOrder) {
   EXPECT_EQ(status_of(raw.response()), 200);
 }
 
+// After a keep-alive response the HTTP thread waits a moment for the next
+// request and serves a complete bodiless one itself; everything else goes
+// back to the reactor with the bytes already read. Each request below is
+// sent the moment the previous response is in, so that the thread is the
+// one that reads it.
+TEST_F(HttpHostile, TheNextRequestIsServedWhateverShapeItArrivesIn) {
+  Raw raw(server_->port());
+  const std::string get = "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n";
+  const std::string post = "POST /v1/render HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: " +
+                           std::to_string(kScene.size()) + "\r\n\r\n";
+  raw.send(get);
+  ASSERT_EQ(status_of(raw.response()), 200);
+  raw.send(get);  // whole: the thread's
+  EXPECT_EQ(status_of(raw.response()), 200);
+  raw.send(post + kScene);  // a body: the reactor's, head and body read in one go
+  std::string rendered = raw.response();
+  EXPECT_EQ(status_of(rendered), 200) << rendered;
+  EXPECT_EQ(header_of(rendered, "Content-Type"), "image/png");
+  raw.send(post);  // the body after a pause
+  std::this_thread::sleep_for(50ms);
+  raw.send(kScene);
+  EXPECT_EQ(status_of(raw.response()), 200);
+  raw.send(get.substr(0, 10));  // a head in two parts
+  std::this_thread::sleep_for(50ms);
+  raw.send(get.substr(10));
+  EXPECT_EQ(status_of(raw.response()), 200);
+  raw.send(get + get.substr(0, 7));  // one whole, and the next begun
+  EXPECT_EQ(status_of(raw.response()), 200);
+  std::this_thread::sleep_for(50ms);
+  raw.send(get.substr(7));
+  EXPECT_EQ(status_of(raw.response()), 200);
+  raw.send("GET /v1/nothing HTTP/1.1\r\nHost: x\r\n\r\n");
+  EXPECT_EQ(status_of(raw.response()), 404);
+  raw.send("GET /healthz HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(5000, 'a') + "\r\n\r\n");  // over 4096
+  EXPECT_EQ(status_of(raw.response()), 431);
+  EXPECT_EQ(raw.response(), "") << "a refusal closes the connection";
+}
+
+TEST_F(HttpHostile, AHeadBegunRightAfterAResponseHasTheHeadDeadline) {
+  Raw raw(server_->port());
+  raw.send("GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n");
+  ASSERT_EQ(status_of(raw.response()), 200);
+  raw.send("GET /healthz HTTP/1.1\r\n");  // and nothing more
+  std::string response = raw.response();
+  EXPECT_EQ(status_of(response), 408) << response;
+  EXPECT_NE(body_of(response).find("head-timeout-ms"), std::string::npos) << response;
+}
+
 TEST_F(HttpHostile, NosniffOnEveryResponse) {
   auto client = server_->client();
   for (const char* path : {"/healthz", "/v1/presets", "/metrics", "/v1/nothing", "/openapi.json"}) {
