@@ -30,6 +30,10 @@ std::string printable(const std::string& text) {
   return out;
 }
 
+// The body's size: its text, or what a content provider (an image from the
+// cache, server/render_routes.cpp) writes.
+std::size_t body_bytes(const httplib::Response& res) { return res.content_provider_ ? res.content_length_ : res.body.size(); }
+
 }  // namespace
 
 void write_access_log(LogFormat format, const httplib::Request& req, const httplib::Response& res,
@@ -39,13 +43,13 @@ void write_access_log(LogFormat format, const httplib::Request& req, const httpl
     nlohmann::ordered_json entry = {{"time", utc_now()},     {"requestId", context.id},
                                     {"remote", req.remote_addr}, {"method", req.method},
                                     {"path", req.path},      {"route", context.route},
-                                    {"status", res.status},  {"bytes", res.body.size()},
+                                    {"status", res.status},  {"bytes", body_bytes(res)},
                                     {"durationMs", total_ms}};
     if (!context.cache.empty()) entry["cache"] = context.cache;
     line = entry.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
   } else {
     char numbers[96];
-    std::snprintf(numbers, sizeof numbers, " %d %zu %.1fms", res.status, res.body.size(), total_ms);
+    std::snprintf(numbers, sizeof numbers, " %d %zu %.1fms", res.status, body_bytes(res), total_ms);
     line = utc_now() + " " + req.remote_addr + " \"" + printable(req.method) + " " + printable(req.path) + "\"" +
            numbers + " id=" + context.id;
     if (!context.cache.empty()) line += " cache=" + context.cache;

@@ -14,12 +14,20 @@
 namespace glint {
 namespace {
 
-void send_image(httplib::Response& res, const std::string& etag, const CachedImage& image) {
+// The image goes to the socket from the cache's own bytes, held alive by the
+// provider until the response is written: no copy into the response (a
+// 1024^2 PNG is ~200 KB, a fresh allocation and its page faults per answer).
+void send_image(httplib::Response& res, const std::string& etag, std::shared_ptr<const CachedImage> image) {
   res.status = 200;
   res.set_header("ETag", etag);
   res.set_header("Cache-Control", "no-cache");  // revalidate: If-None-Match costs a parse, not a render
-  res.set_header("X-Glint-Triangles", std::to_string(image.triangles));
-  res.set_content(reinterpret_cast<const char*>(image.bytes.data()), image.bytes.size(), image.mime_type.c_str());
+  res.set_header("X-Glint-Triangles", std::to_string(image->triangles));
+  const std::size_t size = image->bytes.size();
+  const std::string mime = image->mime_type;
+  res.set_content_provider(size, mime.c_str(), [image = std::move(image)](std::size_t offset, std::size_t length,
+                                                                         httplib::DataSink& sink) {
+    return sink.write(reinterpret_cast<const char*>(image->bytes.data()) + offset, length);
+  });
 }
 
 const char* cache_label(ImageSourceKind source) {
@@ -102,7 +110,7 @@ class RenderRoute {
     context.cache = cache_label(result.source);
     record_timings(service_, context, result);
     if (!result.image) return send_problem(res, problem_for_outcome(result.outcome, service_.options.deadline_ms));
-    send_image(res, etag, *result.image);
+    send_image(res, etag, std::move(result.image));
   }
 
   Service& service_;
