@@ -279,29 +279,41 @@ TEST_F(HttpErrors, StaticFilesStayInsideTheWebRoot) {
 
 TEST_F(HttpErrors, AccessLogHasOneJsonLinePerRequest) {
   auto client = server_->client();
-  ASSERT_TRUE(client.Get("/healthz", {{"X-Request-Id", "log-line-probe"}}));
-  // The line is written after the response: wait (up to 5 s) until it is there, whole.
+  auto health = client.Get("/healthz", {{"X-Request-Id", "log-line-probe"}});
+  ASSERT_TRUE(health);
+  // An image is written from the cache's bytes, not the response's body: its size is logged all the same.
+  auto image = client.Get("/v1/render?preset=sphere&width=24&height=16", {{"X-Request-Id", "log-line-image"}});
+  ASSERT_TRUE(image);
+  ASSERT_EQ(image->status, 200);
+  ASSERT_GT(image->body.size(), 0u);
+  const std::map<std::string, std::pair<std::string, std::size_t>> probes = {
+      {"log-line-probe", {"/healthz", health->body.size()}}, {"log-line-image", {"/v1/render", image->body.size()}}};
+  // The line is written after the response: wait (up to 5 s) until both are there, whole.
   std::string log;
   EXPECT_TRUE(eventually(
       [&] {
         log = server_->stderr_text();
-        const std::size_t at = log.find("log-line-probe");
-        return at != std::string::npos && log.find('\n', at) != std::string::npos;
+        const std::size_t at = log.find("log-line-image");
+        return log.find("log-line-probe") != std::string::npos && at != std::string::npos &&
+               log.find('\n', at) != std::string::npos;
       },
       std::chrono::seconds(5)));
   std::istringstream lines(log);
-  int found = 0;
+  std::map<std::string, int> found;
   for (std::string line; std::getline(lines, line);) {
     nlohmann::json entry = nlohmann::json::parse(line, nullptr, false);
-    if (entry.is_object() && entry.value("requestId", "") == "log-line-probe") {
-      ++found;
-      EXPECT_EQ(entry["status"], 200);
-      EXPECT_EQ(entry["path"], "/healthz");
-      EXPECT_EQ(entry["method"], "GET");
-      EXPECT_TRUE(entry["durationMs"].is_number());
-    }
+    if (!entry.is_object()) continue;
+    const auto probe = probes.find(entry.value("requestId", ""));
+    if (probe == probes.end()) continue;
+    ++found[probe->first];
+    EXPECT_EQ(entry["status"], 200);
+    EXPECT_EQ(entry["path"], probe->second.first);
+    EXPECT_EQ(entry["method"], "GET");
+    EXPECT_EQ(entry["bytes"], probe->second.second) << probe->first;
+    EXPECT_TRUE(entry["durationMs"].is_number());
   }
-  EXPECT_EQ(found, 1);
+  EXPECT_EQ(found["log-line-probe"], 1);
+  EXPECT_EQ(found["log-line-image"], 1);
 }
 
 TEST_F(HttpErrors, MetricsCountRequestsByRouteAndStatus) {
