@@ -40,7 +40,7 @@ struct Connection {
   std::string out;             // bytes the reactor still has to write (a refusal, 100 Continue)
   std::size_t out_at = 0;
   bool refused = false;        // `out` is a refusal: linger and close after it
-  std::int64_t body_held = 0;  // of its budget (see bodies_held), from the head's end until the response
+  std::int64_t body_held = 0;  // of its budget (HttpServer::hold_body), from the head's end until the response
   bool model_body = false;     // held against the model uploads' budget
   std::uint32_t events = 0;    // registered with epoll (0: not registered)
   std::string remote_ip = "127.0.0.1", local_ip = "127.0.0.1";
@@ -522,7 +522,11 @@ void HttpServer::http_thread() {
       work_.pop_front();
     }
     bool keep = serve_one(*connection, nullptr, stopping_);
-    while (keep && follow_up(*connection)) keep = serve_one(*connection, nullptr, stopping_);
+    let_body_go(*connection);  // answered
+    while (keep && follow_up(*connection)) {
+      keep = serve_one(*connection, nullptr, stopping_);
+      let_body_go(*connection);
+    }
     give_back(std::move(connection), keep);
   }
 }
@@ -532,10 +536,12 @@ void HttpServer::http_thread() {
 // Handing the connection back to the reactor and out again costs two thread
 // wake-ups and two epoll_ctl calls, more than a cached image's whole
 // answer, so the thread waits a moment for it: if what arrives, with what is
-// buffered, is a complete head the reactor would pass and no body follows
-// (a GET, a HEAD), it is served here. Anything else (nothing in time, part
-// of a head, a body to read, a head to refuse, the end of the stream) goes
-// back to the reactor with the bytes read, as if it had read them itself.
+// buffered, is what the reactor would dispatch at once (a complete head it
+// passes, with its Content-Length body whole, or chunked) and its body fits
+// the budget the reactor also takes from, it is served here. Anything else
+// (nothing in time, part of a head or body, a head to refuse, a body over
+// the budget, the end of the stream) goes back to the reactor with the
+// bytes read, as if it had read them itself: it waits, refuses or closes.
 // The thread does not wait while another connection waits for a thread.
 bool HttpServer::follow_up(Connection& connection) {
   if (stopping_) return false;
@@ -553,9 +559,44 @@ bool HttpServer::follow_up(Connection& connection) {
   if (n > 0) connection.in.append(buffer, static_cast<std::size_t>(n));
   else if (n == 0 || (errno != EAGAIN && errno != EWOULDBLOCK && errno != EINTR)) return false;
   HeadCheck check = check_head(connection.in, limits_);
-  if (check.result != HeadCheck::Result::ready || check.body_length != 0 || check.chunked) return false;
+  if (check.result != HeadCheck::Result::ready) return false;
+  if (connection.in.size() - check.consumed < static_cast<std::size_t>(check.body_length)) return false;
+  if (!hold_body(connection, check)) return false;
   connection.in.replace(0, check.consumed, check.head);
   return true;
+}
+
+std::int64_t HttpServer::max_models_held() const {
+  return 2 * std::max(service_.options.max_model_bytes, service_.options.max_body);
+}
+
+// Request bodies, which a route parses (~30x their size), are held within
+// --max-body-in-flight; model uploads, hashed and passed to a worker whole,
+// within two of the largest read (a model upload's body is read up to the
+// larger of --max-model-bytes and --max-body, and answered 413 past
+// --max-model-bytes by its route). A chunked body counts at the limit, its
+// length not known before it is read.
+bool HttpServer::hold_body(Connection& connection, const HeadCheck& check) {
+  const ServeOptions& options = service_.options;
+  const bool model = check.model_upload;
+  const std::int64_t body =
+      check.chunked ? (model ? options.max_model_bytes : options.max_body) : check.body_length;
+  connection.model_body = model;
+  connection.body_held = 0;
+  if (body <= 0) return true;
+  std::atomic<std::int64_t>& held = model ? models_held_ : bodies_held_;
+  const std::int64_t budget = model ? max_models_held() : options.max_body_in_flight;
+  std::int64_t now = held.load();
+  do {
+    if (now + body > budget) return false;
+  } while (!held.compare_exchange_weak(now, now + body));
+  connection.body_held = body;
+  return true;
+}
+
+void HttpServer::let_body_go(Connection& connection) {
+  (connection.model_body ? models_held_ : bodies_held_) -= connection.body_held;
+  connection.body_held = 0;
 }
 
 bool HttpServer::serve_one(Connection& connection, std::string* sink, bool closing) {
@@ -614,17 +655,7 @@ void HttpServer::reactor_loop() {
 
   std::unordered_map<Connection*, std::unique_ptr<Connection>> live;
   int at_pool = 0, refusing = 0;
-  // The sums of body_held: request bodies, which a route parses (~30x their
-  // size), within --max-body-in-flight; model uploads, hashed and passed to a
-  // worker whole, within two of the largest read (a model upload's body is
-  // read up to the larger of --max-model-bytes and --max-body, and answered
-  // 413 past --max-model-bytes by its route).
-  std::int64_t bodies_held = 0, models_held = 0;
-  const std::int64_t max_models_held = 2 * std::max(options.max_model_bytes, options.max_body);
-  auto let_go = [&](Connection* c) {
-    (c->model_body ? models_held : bodies_held) -= c->body_held;
-    c->body_held = 0;
-  };
+  auto let_go = [&](Connection* c) { let_body_go(*c); };  // its body's budget (hold_body)
   bool draining = false;
   Clock::time_point now = Clock::now();
 
@@ -707,20 +738,14 @@ void HttpServer::reactor_loop() {
         refuse(c, std::move(check.problem));
         return false;
       }
-      // Its body is held from here until the response: a chunked one at
-      // --max-body, since its length is not known before it is read.
-      const bool model = check.model_upload;
-      std::int64_t& held = model ? models_held : bodies_held;
-      const std::int64_t budget = model ? max_models_held : options.max_body_in_flight;
-      std::int64_t body = check.chunked ? (model ? options.max_model_bytes : options.max_body) : check.body_length;
-      if (body > 0 && held + body > budget) {
-        refuse(c, model ? too_busy_problem(budget, "model uploads", "2 x the larger of --max-model-bytes and --max-body")
-                        : too_busy_problem(budget, "request bodies", "--max-body-in-flight"));
+      // Its body is held from here until the response.
+      if (!hold_body(*c, check)) {
+        refuse(c, check.model_upload
+                      ? too_busy_problem(max_models_held(), "model uploads",
+                                         "2 x the larger of --max-model-bytes and --max-body")
+                      : too_busy_problem(options.max_body_in_flight, "request bodies", "--max-body-in-flight"));
         return false;
       }
-      c->body_held = body;
-      c->model_body = model;
-      held += body;
       c->check = std::move(check);
       if (c->in.size() - c->check.consumed < static_cast<std::size_t>(c->check.body_length)) {
         // Its whole length at once (within the budget just taken): no

@@ -6,8 +6,8 @@
 // process_request() routes them (hooks: X-Request-Id, Server-Timing,
 // problem+json errors, nosniff, CORS) and writes the response under a total
 // write deadline; a keep-alive connection then goes back to the reactor, so
-// slow or idle clients hold no thread (the thread waits 200 us for a next
-// request without a body, and serves it itself if it comes whole).
+// slow or idle clients hold no thread (the thread waits 200 us for the next
+// request, and serves it itself if it comes whole).
 #pragma once
 
 #include <atomic>
@@ -78,6 +78,12 @@ class HttpServer {
   // After a keep-alive response: true if the connection's next request came
   // at once and is the thread's to serve (see http_server.cpp).
   bool follow_up(Connection& connection);
+  // The budgets of request bodies in flight, from the end of a head until
+  // its response, taken and given back by the reactor and by a thread that
+  // serves a follow-up: false (nothing held) if the body does not fit.
+  bool hold_body(Connection& connection, const HeadCheck& check);
+  void let_body_go(Connection& connection);
+  std::int64_t max_models_held() const;
 
   Service& service_;
   Router router_;
@@ -86,6 +92,7 @@ class HttpServer {
   int max_connections_ = 0;
   int epoll_fd_ = -1, wake_fd_ = -1;
   std::atomic<bool> running_{false}, stopping_{false};
+  std::atomic<std::int64_t> bodies_held_{0}, models_held_{0};  // see hold_body()
   bool listen_closed_ = false;
 
   std::mutex mutex_;  // guards the queues below

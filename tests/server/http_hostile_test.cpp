@@ -383,6 +383,13 @@ TEST(HttpLimits, BodiesInFlightAreBoundedInSum) {
   Raw chunked(server.port());
   chunked.send(head + "Transfer-Encoding: chunked\r\n\r\n5\r\n{\"a\":\r\n");
   EXPECT_EQ(code_of(chunked.response()), "too_busy");
+  // A body sent the moment a keep-alive response is in is read by the HTTP
+  // thread that answered (HttpServer::follow_up), from the same budget.
+  Raw keeper(server.port());
+  keeper.send("GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n");
+  ASSERT_EQ(status_of(keeper.response()), 200);
+  keeper.send(head + "Content-Length: 1000\r\n\r\n" + body);
+  EXPECT_EQ(code_of(keeper.response()), "too_busy") << "a follow-up must not pass the budget";
   auto health = client.Get("/healthz");
   ASSERT_TRUE(health);
   EXPECT_EQ(health->status, 200) << "a request without a body needs none of the budget";
