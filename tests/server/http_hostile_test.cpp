@@ -237,10 +237,10 @@ TEST_F(HttpHostile, PipelinedRequestsAreAnsweredInOrder) {
 }
 
 // After a keep-alive response the HTTP thread waits a moment for the next
-// request and serves a complete bodiless one itself; everything else goes
-// back to the reactor with the bytes already read. Each request below is
-// sent the moment the previous response is in, so that the thread is the
-// one that reads it.
+// request and serves it itself when it is whole (its head, and its body if
+// it has one); everything else goes back to the reactor with the bytes
+// already read. Each request below is sent the moment the previous response
+// is in, so that the thread is the one that reads it.
 TEST_F(HttpHostile, TheNextRequestIsServedWhateverShapeItArrivesIn) {
   Raw raw(server_->port());
   const std::string get = "GET /healthz HTTP/1.1\r\nHost: x\r\n\r\n";
@@ -250,11 +250,11 @@ TEST_F(HttpHostile, TheNextRequestIsServedWhateverShapeItArrivesIn) {
   ASSERT_EQ(status_of(raw.response()), 200);
   raw.send(get);  // whole: the thread's
   EXPECT_EQ(status_of(raw.response()), 200);
-  raw.send(post + kScene);  // a body: the reactor's, head and body read in one go
+  raw.send(post + kScene);  // head and body whole: the thread's
   std::string rendered = raw.response();
   EXPECT_EQ(status_of(rendered), 200) << rendered;
   EXPECT_EQ(header_of(rendered, "Content-Type"), "image/png");
-  raw.send(post);  // the body after a pause
+  raw.send(post);  // the body after a pause: the reactor's
   std::this_thread::sleep_for(50ms);
   raw.send(kScene);
   EXPECT_EQ(status_of(raw.response()), 200);
