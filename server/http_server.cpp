@@ -655,7 +655,6 @@ void HttpServer::reactor_loop() {
 
   std::unordered_map<Connection*, std::unique_ptr<Connection>> live;
   int at_pool = 0, refusing = 0;
-  auto let_go = [&](Connection* c) { let_body_go(*c); };  // its body's budget (hold_body)
   bool draining = false;
   Clock::time_point now = Clock::now();
 
@@ -669,7 +668,7 @@ void HttpServer::reactor_loop() {
     c.events = want;
   };
   auto close_now = [&](Connection* c) {
-    let_go(c);
+    let_body_go(*c);
     ::close(c->fd);  // leaves the epoll set with it
     if (c->refused_at_accept) --refusing;
     else service_.metrics.connection_closed();
@@ -708,7 +707,7 @@ void HttpServer::reactor_loop() {
     return true;
   };
   auto refuse = [&](Connection* c, ProblemDetails problem) {
-    let_go(c);
+    let_body_go(*c);
     service_.metrics.count_refusal(problem.code);
     c->out = refusal_response(std::move(problem));
     c->out_at = 0;
@@ -862,7 +861,7 @@ void HttpServer::reactor_loop() {
       --at_pool;
       Connection* c = owned.get();
       live.emplace(c, std::move(owned));
-      let_go(c);  // its request is answered
+      let_body_go(*c);  // its request is answered
       c->state = Connection::State::head;
       if (!keep) {
         linger(c);

@@ -59,25 +59,23 @@ class RenderRoute {
                          "optional &width=&height=); or POST the scene as application/json"));
       return;
     }
-    if (!req.has_param("width") && !req.has_param("height")) {
-      if (scene) return respond(req, res, req.get_param_value("scene"));
-      const std::string name = req.get_param_value("preset");
-      if (const std::string* text = preset_scene_text(name)) return respond(req, res, *text);
-      return send_problem(res, unknown_preset_problem(name));
-    }
-    nlohmann::ordered_json document;
+    // The scene's text: the parameter's, or the preset's (made once).
+    const std::string* text = nullptr;
+    std::string scene_text;
     if (preset) {
       const std::string name = req.get_param_value("preset");
-      std::optional<nlohmann::json> scene_of_preset = preset_scene(name);
-      if (!scene_of_preset) return send_problem(res, unknown_preset_problem(name));
-      document = *scene_of_preset;
+      text = preset_scene_text(name);
+      if (text == nullptr) return send_problem(res, unknown_preset_problem(name));
     } else {
-      JsonParseResult parsed = parse_json_text(req.get_param_value("scene"));
-      if (!parsed.document) return send_problem(res, problem_for_scene(parsed.problems));
-      // Not an object: the validator reports it, with the overrides left out.
-      if (!parsed.document->is_object()) return respond(req, res, req.get_param_value("scene"));
-      document = std::move(*parsed.document);
+      scene_text = req.get_param_value("scene");
+      text = &scene_text;
     }
+    if (!req.has_param("width") && !req.has_param("height")) return respond(req, res, *text);
+    JsonParseResult parsed = parse_json_text(*text);
+    if (!parsed.document) return send_problem(res, problem_for_scene(parsed.problems));
+    // Not an object: the validator reports it, with the overrides left out.
+    if (!parsed.document->is_object()) return respond(req, res, *text);
+    nlohmann::ordered_json document = std::move(*parsed.document);
     for (const char* size : {"width", "height"}) {
       if (!req.has_param(size)) continue;
       const std::string text = req.get_param_value(size);
